@@ -1,0 +1,103 @@
+cmake_minimum_required(VERSION 3.25)
+project(anima VERSION 0.1.0 LANGUAGES CXX)
+
+# Anima: a behaviour-markup interpreter and character realizer. See README.md and docs/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ANIMA_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(ANIMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANIMA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(ANIMA_BENCH "Build anima-bench (Google Benchmark)" ON)
+option(ANIMA_TESTS "Build the doctest suites" ON)
+set(ANIMA_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under CTest")
+
+find_package(pugixml REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Warnings are per target (ACL's habit), never global: third-party headers stay quiet.
+function(anima_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  if(ANIMA_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+if(ANIMA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One library per module folder; sources are the folder's .cpp files.
+function(anima_module name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    anima_warnings(${name})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+endfunction()
+
+# Links a module; while a module folder has no sources yet its target is INTERFACE.
+function(anima_link name)
+  get_target_property(type ${name} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    list(REMOVE_ITEM ARGN PUBLIC PRIVATE)
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  else()
+    target_link_libraries(${name} ${ARGN})
+  endif()
+endfunction()
+
+anima_module(anima_body body)
+anima_link(anima_body PUBLIC glm::glm)
+
+anima_module(anima_face face)
+anima_link(anima_face PUBLIC glm::glm)
+
+anima_module(anima_markup markup)
+anima_link(anima_markup PRIVATE pugixml::pugixml)
+
+anima_module(anima_scheduler scheduler)
+anima_link(anima_scheduler PUBLIC anima_markup)
+
+# Character I/O: glTF in and out; tinygltf stays inside this target.
+anima_module(anima_character character)
+anima_link(anima_character PUBLIC anima_body anima_face PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+
+anima_module(anima_realizer realizer)
+anima_link(anima_realizer PUBLIC anima_scheduler anima_body anima_face anima_character
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(anima ${cli_sources})
+target_link_libraries(anima PRIVATE anima_realizer nlohmann_json::nlohmann_json)
+anima_warnings(anima)
+
+if(ANIMA_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  add_executable(anima-bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench/main/bench_main.cpp)
+  target_link_libraries(anima-bench PRIVATE anima_realizer pugixml::pugixml benchmark::benchmark)
+  anima_warnings(anima-bench)
+endif()
+
+if(ANIMA_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(ANIMA_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,218 @@
+#include "markup/detail/xml.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace anima::markup::detail {
+namespace {
+
+// Offset of the first invalid UTF-8 sequence, or npos.
+size_t firstInvalidUtf8(std::string_view s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  size_t n = s.size(), i = 0;
+  while (i < n) {
+    unsigned char c = p[i];
+    if (c < 0x80) { ++i; continue; }
+    size_t len;
+    uint32_t cp;
+    if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
+    else return i;
+    if (i + len > n) return i;
+    for (size_t k = 1; k < len; ++k) {
+      if ((p[i + k] & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (p[i + k] & 0x3F);
+    }
+    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+        cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+      return i;
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+}  // namespace
+
+LineIndex::LineIndex(std::string_view text) : text_(text) {
+  starts_.push_back(0);
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') starts_.push_back(i + 1);
+}
+
+SourcePos LineIndex::at(size_t offset) const {
+  offset = std::min(offset, text_.size());
+  auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
+  size_t line = static_cast<size_t>(it - starts_.begin());  // 1-based
+  size_t start = starts_[line - 1];
+  uint32_t column = 1;
+  for (size_t i = start; i < offset; ++i)
+    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;
+  return {static_cast<uint32_t>(line), column};
+}
+
+bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostics& out) {
+  file_ = file;
+  text_.assign(bytes.data(), bytes.size());
+  lines_.emplace(text_);
+  if (size_t nul = text_.find('\0'); nul != std::string::npos) {
+    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(nul), "NUL byte in document");
+    return false;
+  }
+  if (size_t bad = firstInvalidUtf8(text_); bad != std::string_view::npos) {
+    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(bad), "invalid UTF-8 sequence");
+    return false;
+  }
+  // parse_ws_pcdata keeps the spaces between speech markers; readers skip whitespace-only text.
+  // No parse_doctype: a DOCTYPE is skipped, never expanded.
+  unsigned options = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_eol |
+                     pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
+  pugi::xml_parse_result result =
+      doc_.load_buffer(text_.data(), text_.size(), options, pugi::encoding_utf8);
+  if (!result) {
+    size_t offset = result.offset < 0 ? 0 : static_cast<size_t>(result.offset);
+    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(offset),
+              std::string("malformed XML: ") + result.description());
+    return false;
+  }
+  if (!doc_.document_element()) {
+    out.error(BmlWarning::PARSING_FAILURE, file_, {1, 1}, "document has no root element");
+    return false;
+  }
+  // Depth check without recursion.
+  int depth = 0;
+  for (pugi::xml_node n = doc_.document_element(); n;) {
+    if (n.first_child()) {
+      n = n.first_child();
+      if (++depth > kMaxDepth) {
+        out.error(BmlWarning::PARSING_FAILURE, file_, pos(n.parent()),
+                  "document nested deeper than " + std::to_string(kMaxDepth) + " elements");
+        return false;
+      }
+      continue;
+    }
+    while (n && !n.next_sibling()) {
+      n = n.parent();
+      --depth;
+      if (depth < 0) break;
+    }
+    if (!n || depth < 0) break;
+    n = n.next_sibling();
+  }
+  return true;
+}
+
+SourcePos XmlSource::pos(pugi::xml_node node) const {
+  if (!node || !lines_) return {};
+  ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return {};
+  size_t o = static_cast<size_t>(offset);
+  if (node.type() == pugi::node_element) {
+    // offset_debug points at the name; step back to the '<'.
+    while (o > 0 && text_[o] != '<') --o;
+  }
+  return lines_->at(o);
+}
+
+SourcePos XmlSource::pos(pugi::xml_node node, pugi::xml_attribute attr) const {
+  if (!node || !attr || !lines_) return pos(node);
+  ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) return pos(node);
+  size_t i = static_cast<size_t>(offset);
+  const size_t n = text_.size();
+  while (i < n && !isSpace(text_[i]) && text_[i] != '>' && text_[i] != '/') ++i;  // element name
+  std::string_view want = attr.name();
+  while (i < n) {
+    while (i < n && isSpace(text_[i])) ++i;
+    if (i >= n || text_[i] == '>' || text_[i] == '/') break;
+    size_t name_start = i;
+    while (i < n && text_[i] != '=' && !isSpace(text_[i]) && text_[i] != '>') ++i;
+    std::string_view name(text_.data() + name_start, i - name_start);
+    if (name == want) return lines_->at(name_start);
+    while (i < n && isSpace(text_[i])) ++i;
+    if (i < n && text_[i] == '=') ++i;
+    while (i < n && isSpace(text_[i])) ++i;
+    if (i < n && (text_[i] == '"' || text_[i] == '\'')) {
+      char q = text_[i++];
+      while (i < n && text_[i] != q) ++i;
+      if (i < n) ++i;
+    }
+  }
+  return pos(node);
+}
+
+std::string_view localName(std::string_view qualified) {
+  size_t colon = qualified.find(':');
+  return colon == std::string_view::npos ? qualified : qualified.substr(colon + 1);
+}
+
+std::string_view prefixOf(std::string_view qualified) {
+  size_t colon = qualified.find(':');
+  return colon == std::string_view::npos ? std::string_view{} : qualified.substr(0, colon);
+}
+
+std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix) {
+  std::string attr_name = prefix.empty() ? std::string("xmlns") : "xmlns:" + std::string(prefix);
+  for (pugi::xml_node n = node; n && n.type() == pugi::node_element; n = n.parent()) {
+    if (pugi::xml_attribute a = n.attribute(attr_name.c_str())) return a.value();
+  }
+  return {};
+}
+
+std::string_view namespaceOf(pugi::xml_node node) { return namespaceOfPrefix(node, prefixOf(node.name())); }
+
+std::optional<double> parseNumber(std::string_view text) {
+  size_t b = 0, e = text.size();
+  while (b < e && isSpace(text[b])) ++b;
+  while (e > b && isSpace(text[e - 1])) --e;
+  if (b == e) return std::nullopt;
+  std::string_view s = text.substr(b, e - b);
+  if (s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return std::nullopt;
+  double value = 0;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::general);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<long> parseInteger(std::string_view text) {
+  size_t b = 0, e = text.size();
+  while (b < e && isSpace(text[b])) ++b;
+  while (e > b && isSpace(text[e - 1])) --e;
+  std::string_view s = text.substr(b, e - b);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return std::nullopt;
+  long value = 0;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return value;
+}
+
+std::string normaliseSpace(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool pending = false;
+  for (char c : text) {
+    if (isSpace(c)) {
+      pending = !out.empty();
+      continue;
+    }
+    if (pending) out += ' ';
+    pending = false;
+    out += c;
+  }
+  return out;
+}
+
+std::string toUpper(std::string_view text) {
+  std::string out(text);
+  for (char& c : out)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return out;
+}
+
+}  // namespace anima::markup::detail

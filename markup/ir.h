@@ -1,0 +1,125 @@
+#pragma once
+// The intermediate form every reader (BML, FML, VHML, MPML) produces and the scheduler consumes.
+// Plain data: strings and vectors, built once per document. The scheduler compiles it into an
+// immutable flat plan (scheduler/plan.h). No XML type appears here.
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "markup/behavior_types.h"
+#include "markup/diagnostics.h"
+
+namespace anima::markup {
+
+enum class Language : uint8_t { Unknown, Bml, Fml, Vhml, Mpml, Mpml3d };
+std::string_view languageName(Language language);
+
+enum class Composition : uint8_t { Merge, Append, Replace };
+std::string_view compositionName(Composition composition);  // "MERGE", "APPEND", "REPLACE"
+
+// A point in time named by markup: `[block:]behaviour:sync[:iteration] [+|- offset]`, or a bare
+// offset from the block start (behavior empty). Times are seconds.
+struct SyncRef {
+  std::string block;     // empty: the block the reference appears in
+  std::string behavior;  // empty: the block start ("bml:start"); offset_s is then block-relative
+  std::string sync;      // "start", "stroke", "tm1", ...; empty when behavior is empty
+  int iteration = 0;     // stroke:n; 0 = none
+  double offset_s = 0.0;
+  SourcePos pos;         // the attribute or <sync ref> that holds it
+
+  bool isBlockStart() const { return behavior.empty(); }
+  // Sync key as it appears in schedule JSON: "stroke", "stroke:2", "tm1".
+  std::string syncKey() const { return iteration > 0 ? sync + ":" + std::to_string(iteration) : sync; }
+};
+
+// `start="s1:tm1+2"` on behaviour g1: g1:start == s1:tm1 + 2.
+struct SyncBinding {
+  std::string sync;  // own sync key: "start", "stroke:1", ...
+  SyncRef ref;
+  SourcePos pos;     // the attribute
+};
+
+// A named parameter of a behaviour, as BML 1.0 spells it (amount, influence, target, mode,
+// offsetAngle, offsetDirection, repetition, au, side, manner, stance, ...).
+struct Param {
+  std::string name;
+  std::string text;      // canonical text (enums upper case)
+  double number = 0.0;   // valid when numeric
+  bool numeric = false;
+};
+
+// A marker inside speech text: `<sync id>`, `<tm id>`, `<mark name>`.
+struct SpeechMarker {
+  std::string id;
+  uint32_t word_index = 0;  // number of words of the text before the marker
+  double time_s = std::numeric_limits<double>::quiet_NaN();  // explicit time after speech start, NaN = none
+  SourcePos pos;
+};
+
+struct Behavior {
+  std::string id;
+  BehaviorType type = BehaviorType::Wait;
+  std::string lexeme;     // upper case; empty when the type has none
+  std::string character;  // empty: the block's character
+  SourcePos pos;          // the element's `<`
+  bool required = false;  // inside <required>
+  std::vector<SyncBinding> syncs;
+  std::vector<Param> params;
+  // speech
+  std::string text;       // whitespace-normalised
+  std::vector<SpeechMarker> markers;
+  std::string audio_ref;  // pre-1.0 `ref="x.wav"`
+
+  const Param* param(std::string_view name) const {
+    for (const auto& p : params)
+      if (p.name == name) return &p;
+    return nullptr;
+  }
+  double number(std::string_view name, double fallback) const {
+    const Param* p = param(name);
+    return p && p->numeric ? p->number : fallback;
+  }
+};
+
+enum class ConstraintKind : uint8_t { Synchronize, Before, After };
+
+// <synchronize ref?>: every term (and ref) equal. <before ref>: every term <= ref.
+// <after ref>: every term >= ref. A term is time(point) + offset.
+struct Constraint {
+  ConstraintKind kind = ConstraintKind::Synchronize;
+  bool has_ref = false;
+  SyncRef ref;
+  std::vector<SyncRef> terms;
+  bool required = false;
+  SourcePos pos;
+};
+
+struct Block {
+  std::string id;
+  bool id_generated = false;
+  std::string character;
+  Composition composition = Composition::Merge;
+  SourcePos pos;
+  std::vector<Behavior> behaviors;
+  std::vector<Constraint> constraints;
+  double submitted_s = 0.0;  // realizer clock time of submission (FILE@T)
+};
+
+// Declared event of FML/MPML documents, with its initial value.
+struct EventDecl {
+  std::string name;
+  std::string value;
+  SourcePos pos;
+};
+
+struct Document {
+  std::string file;
+  Language language = Language::Unknown;
+  std::vector<Block> blocks;
+  std::vector<EventDecl> events;
+};
+
+}  // namespace anima::markup

@@ -1,0 +1,11 @@
+// Placeholder until the Mpml reader lands (issue 3): reports that the language is not read yet.
+#include "markup/detail/readers.h"
+
+namespace anima::markup::detail {
+
+void readMpml(const XmlSource& source, const ReadOptions& options, Document&, Diagnostics& out) {
+  out.error(BmlWarning::PARSING_FAILURE, options.file, source.pos(source.root()),
+            "Mpml documents are not read yet");
+}
+
+}  // namespace anima::markup::detail

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs everything Anima needs to build and test on Debian 12 (bookworm).
+# Works as root or through sudo. Idempotent.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  clang lld libclang-rt-dev
+  libpugixml-dev libglm-dev libtinygltf-dev libopenal-dev doctest-dev
+  libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libxml2-utils nodejs npm
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# Test tools from npm (the glTF validator and three.js as an independent oracle).
+if [ -f tests/js/package.json ] && [ ! -d tests/js/node_modules ]; then
+  (cd tests/js && npm ci --no-audit --no-fund --loglevel=error 2>/dev/null || npm install --no-audit --no-fund --loglevel=error)
+fi

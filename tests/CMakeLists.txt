@@ -1,0 +1,30 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# One doctest executable per module (tests/<module>/*.cpp); each case is its own CTest test.
+function(anima_test_suite module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target anima_tests_${module})
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} doctest::doctest nlohmann_json::nlohmann_json)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    ANIMA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ANIMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ANIMA_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ANIMA_CLI="$<TARGET_FILE:anima>")
+  add_dependencies(${target} anima)
+  anima_warnings(${target})
+  doctest_discover_tests(${target} TEST_PREFIX "${module}/" WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+anima_test_suite(body anima_body)
+anima_test_suite(face anima_face)
+anima_test_suite(markup anima_markup)
+anima_test_suite(scheduler anima_scheduler)
+anima_test_suite(character anima_character)
+anima_test_suite(realizer anima_realizer)
+anima_test_suite(cli anima_realizer)
