@@ -8,3 +8,8 @@ void readBml(const XmlSource& source, const ReadOptions& options, Document&, Dia
 }
 
 }  // namespace anima::markup::detail
+
+#include "markup/vocabulary.h"
+namespace anima::markup::detail {
+void appendBmlVocabulary(std::vector<VocabularyEntry>&) {}
+}  // namespace anima::markup::detail

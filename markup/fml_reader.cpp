@@ -9,3 +9,8 @@ void readFml(const XmlSource& source, const ReadOptions& options, Document&, Dia
 }
 
 }  // namespace anima::markup::detail
+
+#include "markup/vocabulary.h"
+namespace anima::markup::detail {
+void appendFmlVocabulary(std::vector<VocabularyEntry>&) {}
+}  // namespace anima::markup::detail

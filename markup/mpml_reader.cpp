@@ -9,3 +9,8 @@ void readMpml(const XmlSource& source, const ReadOptions& options, Document&, Di
 }
 
 }  // namespace anima::markup::detail
+
+#include "markup/vocabulary.h"
+namespace anima::markup::detail {
+void appendMpmlVocabulary(std::vector<VocabularyEntry>&) {}
+}  // namespace anima::markup::detail
