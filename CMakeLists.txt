@@ -26,6 +26,10 @@ find_package(nlohmann_json REQUIRED)
 # Warnings are per target (ACL's habit), never global: third-party headers stay quiet.
 function(anima_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string (GCC bug 105329).
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(ANIMA_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

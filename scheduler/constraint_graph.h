@@ -1,0 +1,59 @@
+#pragma once
+// A system of difference constraints t[to] >= t[from] + weight, solved for its least solution
+// with t >= t[0] = 0 (longest paths from node 0, Bellman-Ford with a FIFO queue). A positive
+// cycle means the system is infeasible; the solver then returns the cycle's edge owners so the
+// caller can drop the fewest behaviours. Every call is bounded: O(nodes * edges).
+//
+// Equalities are two opposite edges. Node 0 is the block start.
+
+#include <cstdint>
+#include <vector>
+
+namespace anima::scheduler {
+
+class ConstraintGraph {
+ public:
+  static constexpr int kNoOwner = -1;
+
+  ConstraintGraph() { addNode(); }
+  int addNode();
+  int nodeCount() const { return nodes_; }
+
+  // t[to] >= t[from] + weight_s. Returns the edge index.
+  int addEdge(int from, int to, double weight_s, int owner);
+  // t[a] == t[b] + offset_s.
+  void addEquality(int a, int b, double offset_s, int owner);
+  void removeEdgesFrom(int first_edge);  // drops edges added at or after first_edge
+  int edgeCount() const { return static_cast<int>(edges_.size()); }
+
+  // Least solution from scratch. False on a positive cycle; then cycleOwners() names it.
+  bool solve();
+  // Re-solves after edges were added since the last successful solve, starting from the
+  // previous solution (valid because added constraints only raise the least solution).
+  // On failure the previous solution is restored and the caller should remove the edges.
+  bool resolveIncremental(int first_new_edge);
+
+  const std::vector<double>& times() const { return dist_; }
+  const std::vector<int>& cycleOwners() const { return cycle_owners_; }
+
+ private:
+  struct Edge {
+    int from, to;
+    double weight;
+    int owner;
+  };
+  bool run(std::vector<int>& queue);
+  void rebuildAdjacency();
+  void extractCycle(int node);
+
+  int nodes_ = 0;
+  bool adjacency_start_dirty_ = true;
+  std::vector<Edge> edges_;
+  std::vector<int> adj_start_, adj_;  // CSR of outgoing edges
+  std::vector<double> dist_;
+  std::vector<int> pred_edge_, relax_count_;
+  std::vector<uint8_t> in_queue_;
+  std::vector<int> cycle_owners_;
+};
+
+}  // namespace anima::scheduler

@@ -1,0 +1,82 @@
+// The deterministic speech timing model used until a TTS engine is plugged in.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "scheduler/speech_timing.h"
+
+namespace anima::scheduler {
+namespace {
+
+bool isVowel(char c) {
+  c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u' || c == 'y';
+}
+
+}  // namespace
+
+int TextSpeechModel::syllables(std::string_view word) {
+  std::string w;
+  int digits = 0;
+  for (char c : word) {
+    if (std::isalpha(static_cast<unsigned char>(c))) w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (std::isdigit(static_cast<unsigned char>(c))) ++digits;
+  }
+  if (w.empty()) return digits > 0 ? std::max(1, (digits * 3 + 1) / 2) : 0;
+  int groups = 0;
+  bool in_vowel = false;
+  for (char c : w) {
+    bool v = isVowel(c);
+    if (v && !in_vowel) ++groups;
+    in_vowel = v;
+  }
+  // Silent final e ("come", "abode"), but not "-le" after a consonant ("humble").
+  if (w.size() > 2 && w.back() == 'e' && !isVowel(w[w.size() - 2]) &&
+      !(w[w.size() - 2] == 'l' && !isVowel(w[w.size() - 3])))
+    --groups;
+  return std::max(1, groups) + (digits * 3 + 1) / 2;
+}
+
+std::vector<double> TextSpeechModel::wordStarts(std::string_view text) {
+  std::vector<double> starts;
+  double t = 0.0;
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i >= text.size()) break;
+    size_t b = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    std::string_view word = text.substr(b, i - b);
+    starts.push_back(t);
+    int syl = syllables(word);
+    t += syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
+    char last = word.back();
+    if (last == ',' || last == ';' || last == ':') t += kCommaPause_s;
+    else if (last == '.' || last == '!' || last == '?') t += kSentencePause_s;
+  }
+  starts.push_back(t);
+  return starts;
+}
+
+SpeechTimes TextSpeechModel::time(const markup::Behavior& speech) const {
+  SpeechTimes out;
+  std::vector<double> starts = wordStarts(speech.text);
+  const size_t words = starts.size() - 1;
+  const double natural = starts.back();
+  // Explicit marker times are absolute anchors; text after the last one keeps its own length.
+  double end = natural;
+  out.marker_s.reserve(speech.markers.size());
+  for (const auto& m : speech.markers) {
+    size_t k = std::min<size_t>(m.word_index, words);
+    if (std::isfinite(m.time_s)) {
+      out.marker_s.push_back(m.time_s);
+      end = std::max(end, m.time_s + (natural - starts[k]));
+    } else {
+      out.marker_s.push_back(starts[k]);
+    }
+  }
+  out.duration_s = end;
+  return out;
+}
+
+}  // namespace anima::scheduler
