@@ -1,15 +1,229 @@
-// Placeholder until the BML reader lands.
+// The BML reader: blocks, dialect detection and the walk over a block's children
+// (bml-1.0.md §2, §9, §12; conformance/bml/EXPECTATIONS.md). Behaviours, speech and constraints
+// are read in bml_behaviors.cpp, bml_speech.cpp and bml_constraints.cpp.
+#include <string>
+
+#include "markup/detail/bml_context.h"
 #include "markup/detail/readers.h"
 
 namespace anima::markup::detail {
+namespace {
 
-void readBml(const XmlSource& source, const ReadOptions& options, Document&, Diagnostics& out) {
-  out.error(BmlWarning::PARSING_FAILURE, options.file, source.pos(source.root()), "BML is not read yet");
+std::string dialectCode(BmlDialect dialect) {
+  switch (dialect) {
+    case BmlDialect::Bml10: return "DIALECT_BML";
+    case BmlDialect::Draft1: return "DIALECT_DRAFT1";
+    case BmlDialect::Vienna: return "DIALECT_VIENNA";
+    case BmlDialect::Mindmakers: return "DIALECT_MINDMAKERS";
+    case BmlDialect::SmartBody: return "DIALECT_SMARTBODY";
+  }
+  return "DIALECT_BML";
 }
 
-}  // namespace anima::markup::detail
+// Next node in document order below root, without recursion.
+pugi::xml_node nextInTree(pugi::xml_node n, pugi::xml_node root) {
+  if (n.first_child()) return n.first_child();
+  while (n && n != root) {
+    if (n.next_sibling()) return n.next_sibling();
+    n = n.parent();
+  }
+  return {};
+}
 
-#include "markup/vocabulary.h"
-namespace anima::markup::detail {
-void appendBmlVocabulary(std::vector<VocabularyEntry>&) {}
+// Vienna draft (2006) speech: <tm> markers, type=, text= or raw text in <speech>.
+bool looksVienna(pugi::xml_node root) {
+  for (pugi::xml_node n = root; n; n = nextInTree(n, root)) {
+    if (n.type() != pugi::node_element) continue;
+    std::string_view name = n.name();
+    if (name == "tm") return true;
+    if (name == "speech" && (n.attribute("type") || n.attribute("text") || !n.child("text"))) return true;
+  }
+  return false;
+}
+
+Composition readComposition(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr) {
+  std::string_view given = attr.value();
+  std::string value = normaliseSpace(given);
+  std::string upper = toUpper(value);
+  Composition result = Composition::Merge;
+  if (upper == "MERGE" || upper == "BLEND") result = Composition::Merge;
+  else if (upper == "APPEND") result = Composition::Append;
+  else if (upper == "REPLACE") result = Composition::Replace;
+  else {
+    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, attr),
+                "composition \"" + value + "\" is not MERGE, APPEND or REPLACE; block treated as APPEND");
+    return Composition::Append;
+  }
+  if (upper == "BLEND" || value != upper)
+    ctx.rewrite(Rewrite::LowercaseComposition, ctx.src.pos(el, attr),
+                "composition values read case-insensitively (\"" + value + "\" -> " +
+                    std::string(compositionName(result)) + ")");
+  return result;
+}
+
+bool hasElementChild(pugi::xml_node el) {
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling())
+    if (c.type() == pugi::node_element) return true;
+  return false;
+}
+
+void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool bml_namespace) {
+  std::string_view id = el.attribute("id").value();
+  if (!id.empty()) {
+    state.ids.insert(std::string(id));
+    state.skipped.insert(std::string(id));
+  }
+  std::string what = std::string("<") + el.name() + ">";
+  if (!id.empty()) what += " (id " + std::string(id) + ")";
+  if (bml_namespace)
+    ctx.warning(BmlWarning::BEHAVIOR_TYPE_NOT_SUPPORTED, ctx.src.pos(el),
+                "behaviour " + what + " is not supported; skipped", id);
+  else
+    ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.pos(el),
+                "custom behaviour " + what + " is not supported; skipped with its content", id);
+}
+
+// Children of <bml> or <required>; <required> nests at most kMaxDepth deep (XmlSource::load).
+void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
+  for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    std::string_view local = localName(child.name());
+    if (!ctx.isBmlElement(child)) {
+      reportSkipped(ctx, state, child, false);
+    } else if (local == "required") {
+      readChildren(ctx, state, child, true);
+    } else if (local == "constraint") {
+      readConstraintElement(ctx, state, child, required);
+    } else if (!readBehaviorElement(ctx, state, child, required)) {
+      reportSkipped(ctx, state, child, true);
+    }
+  }
+}
+
+void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_doc) {
+  Block block;
+  block.pos = ctx.src.pos(el);
+  ctx.block_id.clear();
+  ctx.character.clear();
+  pugi::xml_attribute id_attr = el.attribute("id");
+  std::string id = normaliseSpace(id_attr.value());
+  if (id.empty()) {
+    if (!ctx.legacy() || !hasElementChild(el)) {
+      ctx.error(BmlWarning::PARSING_FAILURE, block.pos, "<bml> block has no id; block dropped");
+      return;
+    }
+    id = "anima-" + std::to_string(ctx.options.document_index + 1);
+    if (index_in_doc > 0) id += "-" + std::to_string(index_in_doc + 1);
+    block.id_generated = true;
+    ctx.block_id = id;
+    ctx.note("GENERATED_ID", block.pos, "<bml> block has no id; using generated id \"" + id + "\"");
+  }
+  block.id = id;
+  ctx.block_id = id;
+
+  pugi::xml_attribute composition;
+  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
+    std::string_view name = a.name();
+    if (name == "xmlns" || name.starts_with("xmlns:") || name == "id") continue;
+    if (name == "characterId") {
+      block.character = a.value();
+    } else if (name == "character" && ctx.legacy()) {
+      if (!el.attribute("characterId")) block.character = a.value();
+      ctx.rewrite(Rewrite::Character, ctx.src.pos(el, a), "character= read as characterId=");
+    } else if (name == "composition") {
+      composition = a;
+    } else if (name.find(':') != std::string_view::npos) {
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, a),
+                  "block attribute " + std::string(name) + " is not supported; ignored");
+    } else if (ctx.dialect == BmlDialect::Mindmakers &&
+               (name == "reaction_type" || name == "reaction_duration" || name == "social_attitude")) {
+      ctx.rewrite(Rewrite::IgnoredAttributes, ctx.src.pos(el, a),
+                  "Greta attribute " + std::string(name) + " has no BML 1.0 equivalent; ignored");
+    } else {
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, a),
+                  "unknown block attribute " + std::string(name) + "; ignored");
+      ctx.out.items().back().code = "UNKNOWN_ATTRIBUTE";
+    }
+  }
+  ctx.character = block.character;
+  if (composition) block.composition = readComposition(ctx, el, composition);
+
+  BlockState state(block);
+  readChildren(ctx, state, el, false);
+  if (resolveBlockReferences(ctx, state)) doc.blocks.push_back(std::move(block));
+}
+
+}  // namespace
+
+bool BmlContext::isBmlElement(pugi::xml_node node) const {
+  std::string_view ns = namespaceOf(node);
+  if (ns == kBmlNamespace || ns == kCoreExtensionsNamespace) return true;
+  if (!legacy()) return false;
+  if (!prefixOf(node.name()).empty() && ns.empty()) return false;  // undeclared prefix (sbm:)
+  return ns.empty() || ns == kMindmakersNamespace || ns == kMindmakersXsdNamespace;
+}
+
+void BmlContext::error(BmlWarning type, SourcePos pos, std::string message, std::string_view behavior_id) {
+  out.report(Severity::Error, type, {}, src.file(), pos, std::move(message),
+             block_id.empty() ? std::string() : feedbackId(behavior_id));
+  out.items().back().character = character;
+}
+
+void BmlContext::warning(BmlWarning type, SourcePos pos, std::string message, std::string_view behavior_id) {
+  out.report(Severity::Warning, type, {}, src.file(), pos, std::move(message),
+             block_id.empty() ? std::string() : feedbackId(behavior_id));
+  out.items().back().character = character;
+}
+
+void BmlContext::note(std::string code, SourcePos pos, std::string message, std::string_view behavior_id) {
+  out.report(Severity::Warning, BmlWarning::None, std::move(code), src.file(), pos, std::move(message),
+             block_id.empty() ? std::string() : feedbackId(behavior_id));
+  out.items().back().character = character;
+}
+
+void BmlContext::rewrite(Rewrite kind, SourcePos pos, std::string_view message) {
+  size_t bit = static_cast<size_t>(kind);
+  if (reported.test(bit)) return;
+  reported.set(bit);
+  std::string code = kind == Rewrite::LowercaseComposition ? "DIALECT_LOWERCASE_COMPOSITION"
+                     : kind == Rewrite::SsmlMark           ? "DIALECT_SSML_MARK"
+                     : kind == Rewrite::GeneratedId        ? "GENERATED_ID"
+                     : kind == Rewrite::DuplicateId        ? "DUPLICATE_ID_RENAMED"
+                                                           : dialectCode(dialect);
+  out.report(Severity::Warning, BmlWarning::None, std::move(code), src.file(), pos,
+             std::string(message) + " (reported once per document)");
+}
+
+void readBml(const XmlSource& source, const ReadOptions& options, Document& out_doc, Diagnostics& out) {
+  BmlContext ctx{source, options, out};
+  pugi::xml_node root = source.root();
+  std::string_view root_ns = namespaceOf(root);
+  if (localName(root.name()) == "act") {
+    ctx.dialect = BmlDialect::SmartBody;
+    ctx.rewrite(Rewrite::Namespace, source.pos(root), "SmartBody <act> wrapper: its <bml> blocks read as BML 1.0");
+    int index = 0;
+    for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element && localName(c.name()) == "bml") readBlock(ctx, c, out_doc, index++);
+    return;
+  }
+  if (root_ns == kBmlNamespace) {
+    ctx.dialect = BmlDialect::Bml10;
+  } else if (root_ns == kMindmakersNamespace || root_ns == kMindmakersXsdNamespace) {
+    ctx.dialect = BmlDialect::Mindmakers;
+    ctx.rewrite(Rewrite::Namespace, source.pos(root),
+                "mindmakers (Greta/SEMAINE) namespace read as the BML 1.0 namespace");
+  } else if (root_ns.empty()) {
+    ctx.dialect = looksVienna(root) ? BmlDialect::Vienna : BmlDialect::Draft1;
+    ctx.rewrite(Rewrite::Namespace, source.pos(root),
+                ctx.dialect == BmlDialect::Vienna
+                    ? "BML without namespace (2006 Vienna draft): elements read in the BML 1.0 namespace"
+                    : "BML without namespace (draft 1.0): elements read in the BML 1.0 namespace");
+  } else {
+    ctx.error(BmlWarning::PARSING_FAILURE, source.pos(root),
+              "<bml> in unknown namespace \"" + std::string(root_ns) + "\"; expected " + std::string(kBmlNamespace));
+    return;
+  }
+  readBlock(ctx, root, out_doc, 0);
+}
+
 }  // namespace anima::markup::detail

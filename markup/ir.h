@@ -59,6 +59,19 @@ struct SpeechMarker {
   SourcePos pos;
 };
 
+// Prosody or text interpretation over a word range of a speech (VHML SML: rate, pitch, volume,
+// emph, say-as, voice, phoneme), for the speech timing model and the TTS. Words are counted as
+// for SpeechMarker::word_index.
+struct ProsodySpan {
+  uint32_t first_word = 0;
+  uint32_t end_word = 0;  // one past the last word
+  std::string kind;       // "rate", "pitch", "range", "volume", "emphasis", "say-as", "voice", "phoneme", "emotion"
+  std::string value;      // as written: "-20%", "+10%", "loud", "strong", "date"
+  // Multiplier for rate/pitch/range/volume (1 = unchanged) when the value is a signed
+  // percentage or a named level; 1 otherwise. A rate of 0.8 makes the words last 1/0.8 as long.
+  double scale = 1.0;
+};
+
 struct Behavior {
   std::string id;
   BehaviorType type = BehaviorType::Wait;
@@ -72,6 +85,7 @@ struct Behavior {
   std::string text;       // whitespace-normalised
   std::vector<SpeechMarker> markers;
   std::string audio_ref;  // pre-1.0 `ref="x.wav"`
+  std::vector<ProsodySpan> prosody;  // VHML SML spans over the words of `text`
 
   const Param* param(std::string_view name) const {
     for (const auto& p : params)
@@ -90,6 +104,7 @@ enum class ConstraintKind : uint8_t { Synchronize, Before, After };
 // <after ref>: every term >= ref. A term is time(point) + offset.
 struct Constraint {
   ConstraintKind kind = ConstraintKind::Synchronize;
+  std::string id;  // the enclosing <constraint id>, may be empty
   bool has_ref = false;
   SyncRef ref;
   std::vector<SyncRef> terms;
@@ -106,6 +121,12 @@ struct Block {
   std::vector<Behavior> behaviors;
   std::vector<Constraint> constraints;
   double submitted_s = 0.0;  // realizer clock time of submission (FILE@T)
+  // Seconds after the document's submission at which this block is submitted: an MPML3D Task
+  // started by an external event at T has T - document submission. The scheduler submits the
+  // block at submitted_s + submit_delay_s. 0 for every other block.
+  double submit_delay_s = 0.0;
+  // MPML3D Task priority (higher pre-empts lower); 0 elsewhere.
+  int priority = 0;
 };
 
 // Declared event of FML/MPML documents, with its initial value.

@@ -1,0 +1,436 @@
+// BML 1.0 core behaviours: element -> type, attributes -> lexeme, params and sync bindings, with
+// the draft-1.0 / Vienna / Greta / SmartBody spellings rewritten on the way (bml-1.0.md §4, §12).
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <string>
+
+#include "markup/behavior_types.h"
+#include "markup/detail/bml_context.h"
+#include "markup/sync_ref.h"
+
+namespace anima::markup::detail {
+namespace {
+
+enum class Kind : uint8_t { Text, Enum, Number, Integer };
+
+struct ParamSpec {
+  std::string_view name;
+  Kind kind;
+  std::string_view fallback;  // default text; empty = none
+};
+
+constexpr ParamSpec kMode{"mode", Kind::Enum, ""};
+constexpr ParamSpec kTarget{"target", Kind::Text, ""};
+constexpr ParamSpec kAmount{"amount", Kind::Number, "0.5"};
+constexpr std::array kGestureParams{kMode};
+constexpr std::array kPointingParams{kTarget, kMode};
+constexpr std::array kHeadParams{ParamSpec{"repetition", Kind::Integer, "1"}, kAmount};
+constexpr std::array kTargetOnly{kTarget};
+constexpr std::array kGazeParams{kTarget, ParamSpec{"influence", Kind::Enum, ""},
+                                 ParamSpec{"offsetAngle", Kind::Number, "0"},
+                                 ParamSpec{"offsetDirection", Kind::Enum, "NONE"}};
+constexpr std::array kFaceLexemeParams{kAmount};
+constexpr std::array kFaceFacsParams{ParamSpec{"au", Kind::Integer, ""}, ParamSpec{"side", Kind::Enum, "BOTH"}, kAmount};
+constexpr std::array kFaceParams{kAmount, ParamSpec{"overshoot", Kind::Number, "0"}};
+constexpr std::array kLocomotionParams{kTarget, ParamSpec{"manner", Kind::Enum, "WALK"}};
+constexpr std::array kWaitParams{ParamSpec{"max-wait", Kind::Number, ""}, ParamSpec{"duration", Kind::Number, ""}};
+
+std::span<const ParamSpec> paramSpecs(BehaviorType type) {
+  switch (type) {
+    case BehaviorType::Gesture: return kGestureParams;
+    case BehaviorType::Pointing: return kPointingParams;
+    case BehaviorType::Head: return kHeadParams;
+    case BehaviorType::HeadDirectionShift: return kTargetOnly;
+    case BehaviorType::Gaze:
+    case BehaviorType::GazeShift: return kGazeParams;
+    case BehaviorType::FaceLexeme:
+    case BehaviorType::FaceShift: return kFaceLexemeParams;
+    case BehaviorType::FaceFacs: return kFaceFacsParams;
+    case BehaviorType::Face: return kFaceParams;
+    case BehaviorType::Locomotion: return kLocomotionParams;
+    case BehaviorType::Wait: return kWaitParams;
+    case BehaviorType::Speech:
+    case BehaviorType::Posture:
+    case BehaviorType::PostureShift: return {};
+  }
+  return {};
+}
+
+bool hasLexeme(BehaviorType t) {
+  return t == BehaviorType::Gesture || t == BehaviorType::Head || t == BehaviorType::FaceLexeme ||
+         t == BehaviorType::FaceShift;
+}
+bool needsTarget(BehaviorType t) {
+  return t == BehaviorType::Pointing || t == BehaviorType::Gaze || t == BehaviorType::GazeShift ||
+         t == BehaviorType::HeadDirectionShift || t == BehaviorType::Locomotion;
+}
+
+// Draft attributes that have no BML 1.0 equivalent: ignored with one dialect note.
+constexpr std::array<std::string_view, 30> kIgnoredDraftAttributes = {
+    "handshape", "extendedfingerdirection", "palmdirection", "movementdirection", "trajectory",
+    "twohanded", "location_vertical", "location_horizontal", "location_distance", "amplitude", "power",
+    "polarangle", "eyebrow-shape", "separation", "lid", "mouth-shape", "shape", "part", "facing",
+    "leaning", "proximity", "dynamic", "velocity", "language", "voice", "level", "prestroke_hold",
+    "poststroke_hold", "name", "articulation"};
+
+bool isIgnoredDraftAttribute(std::string_view name) {
+  return std::find(kIgnoredDraftAttributes.begin(), kIgnoredDraftAttributes.end(), name) !=
+         kIgnoredDraftAttributes.end();
+}
+
+std::string trimmed(std::string_view s) { return normaliseSpace(s); }
+
+// Draft gaze modality -> BML 1.0 influence (bml-1.0.md §12).
+std::string modalityToInfluence(std::string upper) {
+  if (upper == "HEAD") return "NECK";
+  if (upper == "TORSO") return "WAIST";
+  if (upper == "LEGS") return "WHOLE";
+  return upper;
+}
+
+std::string handToMode(std::string upper) {
+  if (upper == "LEFT") return "LEFT_HAND";
+  if (upper == "RIGHT") return "RIGHT_HAND";
+  if (upper == "BOTH") return "BOTH_HANDS";
+  return upper;
+}
+
+// Draft <face type=EYEBROWS|MOUTH|EYELIDS ...> -> faceLexeme lexeme; empty when unknown.
+std::string draftFaceLexeme(pugi::xml_node el) {
+  std::string type = toUpper(trimmed(el.attribute("type").value()));
+  if (type == "MOUTH") {
+    std::string shape = toUpper(trimmed(el.attribute("mouth-shape").value()));
+    if (shape == "SMILE" || shape == "LAUGH") return "RAISE_MOUTH_CORNERS";
+    if (shape == "FROWN") return "LOWER_MOUTH_CORNERS";
+    if (shape == "PUCKER") return "OPEN_LIPS";
+  } else if (type == "EYEBROWS") {
+    std::string shape = toUpper(trimmed(el.attribute("eyebrow-shape").value()));
+    if (shape == "POINTUP") return "RAISE_BROWS";
+    if (shape == "POINTDOWN") return "LOWER_BROWS";
+    if (shape == "FLAT") return "OBLIQUE_BROWS";
+  } else if (type == "EYELIDS") {
+    return "CLOSE_EYES";
+  }
+  return {};
+}
+
+void setParam(Behavior& beh, std::string_view name, std::string text, std::optional<double> number) {
+  for (Param& p : beh.params)
+    if (p.name == name) {
+      p.text = std::move(text);
+      p.numeric = number.has_value();
+      p.number = number.value_or(0.0);
+      return;
+    }
+  Param p;
+  p.name = std::string(name);
+  p.text = std::move(text);
+  p.numeric = number.has_value();
+  p.number = number.value_or(0.0);
+  beh.params.push_back(std::move(p));
+}
+
+// Reads one parameter value; false (diagnosed) when a number does not parse.
+bool readParam(BmlContext& ctx, const ParamSpec& spec, std::string_view value, SourcePos pos, Behavior& beh) {
+  std::string text = trimmed(value);
+  switch (spec.kind) {
+    case Kind::Text: setParam(beh, spec.name, text, std::nullopt); return true;
+    case Kind::Enum: setParam(beh, spec.name, toUpper(text), std::nullopt); return true;
+    case Kind::Number:
+      if (std::optional<double> v = parseNumber(text)) {
+        setParam(beh, spec.name, text, *v);
+        return true;
+      }
+      ctx.error(BmlWarning::PARSING_FAILURE, pos,
+                std::string(spec.name) + "=\"" + text + "\" is not a finite number; behaviour dropped", beh.id);
+      return false;
+    case Kind::Integer: {
+      std::optional<long> v = parseInteger(text);
+      bool ok = v && *v >= 0 && *v <= 1000000 && (spec.name != "repetition" || *v >= 1);
+      if (ok) {
+        setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
+        return true;
+      }
+      ctx.error(BmlWarning::PARSING_FAILURE, pos,
+                std::string(spec.name) + "=\"" + text + "\" is not a valid integer; behaviour dropped", beh.id);
+      return false;
+    }
+  }
+  return false;
+}
+
+const ParamSpec* findSpec(BehaviorType type, std::string_view name) {
+  for (const ParamSpec& s : paramSpecs(type))
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+// Element name (and, in old dialects, its type=) -> behaviour type.
+std::optional<BehaviorType> elementType(BmlContext& ctx, pugi::xml_node el) {
+  std::string_view local = localName(el.name());
+  std::optional<BehaviorType> type = behaviorTypeFromName(local);
+  if (!ctx.legacy()) return type;
+  std::string draft_type = toUpper(trimmed(el.attribute("type").value()));
+  if (type == BehaviorType::Gesture && draft_type == "POINT") {
+    ctx.rewrite(Rewrite::GesturePoint, ctx.src.pos(el), "<gesture type=\"POINT\"> read as <pointing>");
+    return BehaviorType::Pointing;
+  }
+  if (type == BehaviorType::Face && draft_type == "FACS") {
+    ctx.rewrite(Rewrite::FaceFacs, ctx.src.pos(el), "<face type=\"FACS\" au side amount> read as <faceFacs>");
+    return BehaviorType::FaceFacs;
+  }
+  if (type == BehaviorType::Face && !draft_type.empty()) return BehaviorType::FaceLexeme;
+  return type;
+}
+
+void readPostureChildren(pugi::xml_node el, Behavior& beh) {
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    std::string_view local = localName(c.name());
+    if (local == "stance" && !beh.param("stance")) {
+      setParam(beh, "stance", toUpper(trimmed(c.attribute("type").value())), std::nullopt);
+    } else if (local == "pose") {
+      pugi::xml_attribute part = c.attribute("part");
+      if (!part) part = c.attribute("type");
+      std::string key = "pose." + toUpper(trimmed(part.value()));
+      setParam(beh, key, toUpper(trimmed(c.attribute("lexeme").value())), std::nullopt);
+    }
+  }
+}
+
+void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element || localName(c.name()) != "lexeme") continue;
+    beh.lexeme = toUpper(trimmed(c.attribute("lexeme").value()));
+    if (std::optional<double> a = parseNumber(c.attribute("amount").value()))
+      setParam(beh, "amount", trimmed(c.attribute("amount").value()), *a);
+    return;
+  }
+}
+
+bool isSyncPointOf(BehaviorType type, std::string_view sync) {
+  for (std::string_view s : defaultSyncPoints(type))
+    if (s == sync) return true;
+  return false;
+}
+
+}  // namespace
+
+std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
+  static constexpr std::array<std::string_view, 8> kSync = {"start", "ready", "strokeStart", "stroke",
+                                                            "strokeEnd", "relax", "end", "attackPeak"};
+  for (std::string_view s : kSync)
+    if (s == attribute) return s;
+  if (legacy) {
+    if (attribute == "stroke_start") return "strokeStart";
+    if (attribute == "stroke_end") return "strokeEnd";
+    if (attribute == "attack_peak") return "attackPeak";
+  }
+  return {};
+}
+
+bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
+                      SyncRef& out, std::string_view behavior_id) {
+  std::string error;
+  out.pos = pos;
+  bool ok = parseSyncRef(text, out, error);
+  if (!ok && ctx.dialect == BmlDialect::SmartBody && !own_id.empty() &&
+      text.find(':') == std::string_view::npos) {
+    std::string qualified = std::string(own_id) + ":" + std::string(text);
+    std::string ignored;
+    if (parseSyncRef(qualified, out, ignored)) {
+      ok = true;
+      ctx.rewrite(Rewrite::SelfReference, pos, "self-relative reference \"" + std::string(text) +
+                                                   "\" read as \"" + qualified + "\"");
+    }
+  }
+  if (!ok) {
+    ctx.error(BmlWarning::PARSING_FAILURE, pos,
+              "invalid sync reference \"" + trimmed(text) + "\": " + error + "; behaviour dropped", behavior_id);
+    return false;
+  }
+  if (out.isBlockStart() && out.offset_s < 0) {
+    if (ctx.dialect == BmlDialect::Mindmakers) {
+      ctx.rewrite(Rewrite::NegativeTime, pos, "negative times kept as constraints; the block is shifted to start at 0");
+      return true;
+    }
+    ctx.error(BmlWarning::PARSING_FAILURE, pos,
+              "time " + trimmed(text) + " lies before the block start; behaviour dropped", behavior_id);
+    return false;
+  }
+  return true;
+}
+
+bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required) {
+  std::optional<BehaviorType> type = elementType(ctx, el);
+  if (!type) return false;
+  Behavior beh;
+  beh.type = *type;
+  beh.pos = ctx.src.pos(el);
+  beh.required = required;
+  std::string_view local = localName(el.name());
+
+  beh.id = trimmed(el.attribute("id").value());
+  if (beh.id.empty()) {
+    if (!ctx.legacy()) {
+      ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
+                "<" + std::string(local) + "> has no id (required attribute); behaviour dropped");
+      if (required) state.required_failed = true;
+      return true;
+    }
+    int n = ++state.generated[std::string(local)];
+    beh.id = "anima-" + std::string(local) + "-" + std::to_string(n);
+    while (state.ids.count(beh.id)) beh.id += "'";
+    ctx.rewrite(Rewrite::GeneratedId, beh.pos, "behaviours without id get generated ids (first: \"" + beh.id + "\")");
+  } else if (state.ids.count(beh.id)) {
+    if (ctx.dialect != BmlDialect::Mindmakers) {
+      ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
+                "duplicate behaviour id \"" + beh.id + "\"; this one dropped", beh.id);
+      if (required) state.required_failed = true;
+      return true;
+    }
+    std::string renamed;
+    for (int k = 2; renamed.empty() || state.ids.count(renamed); ++k) renamed = beh.id + "#" + std::to_string(k);
+    ctx.note("DUPLICATE_ID_RENAMED", beh.pos, "duplicate behaviour id \"" + beh.id + "\" renamed \"" + renamed +
+                                                  "\"; references bind to the first", renamed);
+    beh.id = renamed;
+  }
+  state.ids.insert(beh.id);
+
+  bool ok = true;
+  std::string draft_type = toUpper(trimmed(el.attribute("type").value()));
+  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
+    std::string_view name = a.name();
+    SourcePos apos = ctx.src.pos(el, a);
+    if (name == "id" || name == "xmlns" || name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
+    if (name.find(':') != std::string_view::npos) {
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+                  "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
+      continue;
+    }
+    if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
+      if (sync != name)
+        ctx.rewrite(Rewrite::SnakeCaseSync, apos, std::string(name) + "= read as " + std::string(sync) + "=");
+      if (!isSyncPointOf(beh.type, sync)) {
+        ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+                    "<" + std::string(behaviorTypeName(beh.type)) + "> has no sync point " + std::string(sync) +
+                        "; attribute ignored", beh.id);
+        ctx.out.items().back().code = "UNKNOWN_SYNC_POINT";
+        continue;
+      }
+      SyncBinding binding;
+      binding.sync = std::string(sync);
+      binding.pos = apos;
+      if (!readSyncRefValue(ctx, a.value(), apos, beh.id, binding.ref, beh.id)) {
+        ok = false;
+        continue;
+      }
+      beh.syncs.push_back(std::move(binding));
+      continue;
+    }
+    if (name == "lexeme" && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+      if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
+        beh.lexeme = toUpper(trimmed(a.value())) + "_" + draft_type;
+        ctx.rewrite(Rewrite::TypeToLexeme, apos, "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
+      } else {
+        beh.lexeme = toUpper(trimmed(a.value()));
+      }
+      continue;
+    }
+    if (const ParamSpec* spec = findSpec(beh.type, name)) {
+      ok = readParam(ctx, *spec, a.value(), apos, beh) && ok;
+      continue;
+    }
+    if (beh.type == BehaviorType::Speech && (name == "ref" || name == "text" || name == "type")) continue;
+    if (ctx.legacy()) {
+      // Draft 1.0, Vienna, Greta and SmartBody spellings.
+      std::string upper = toUpper(trimmed(a.value()));
+      if (name == "type") {
+        if (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Head) {
+          if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && el.attribute("lexeme")) continue;
+          if (!el.attribute("lexeme") && !(beh.type == BehaviorType::Head && el.attribute("rotation"))) beh.lexeme = upper;
+          ctx.rewrite(Rewrite::TypeToLexeme, apos, "type= read as lexeme=");
+        } else if (beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) {
+          ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
+        } else if (beh.type == BehaviorType::FaceLexeme && local == "face") {
+          beh.lexeme = draftFaceLexeme(el);
+          ctx.rewrite(Rewrite::FaceLexeme, apos, "<face type=EYEBROWS|MOUTH|EYELIDS> read as <faceLexeme>");
+        } else if (beh.type != BehaviorType::Pointing && beh.type != BehaviorType::FaceFacs) {
+          ctx.rewrite(Rewrite::IgnoredAttributes, apos, "draft attribute type= on <" + std::string(local) + "> has no BML 1.0 equivalent; ignored");
+        }
+        continue;
+      }
+      if (name == "hand" && (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Pointing)) {
+        setParam(beh, "mode", handToMode(upper), std::nullopt);
+        ctx.rewrite(Rewrite::HandToMode, apos, "hand=LEFT|RIGHT|BOTH read as mode=LEFT_HAND|RIGHT_HAND|BOTH_HANDS");
+        continue;
+      }
+      if (beh.type == BehaviorType::Head && (name == "action" || name == "rotation")) {
+        if (name == "rotation" && !el.attribute("lexeme")) beh.lexeme = upper;
+        ctx.rewrite(Rewrite::HeadRotation, apos, "<head action=\"ROTATION\" rotation=X> read as <head lexeme=X>");
+        continue;
+      }
+      if (name == "repeats" && beh.type == BehaviorType::Head) {
+        ctx.rewrite(Rewrite::Repeats, apos, "repeats= read as repetition=");
+        ok = readParam(ctx, kHeadParams[0], a.value(), apos, beh) && ok;
+        continue;
+      }
+      if ((beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) &&
+          (name == "modality" || name == "offsetangle" || name == "offsetdirection")) {
+        ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
+        if (name == "modality") setParam(beh, "influence", modalityToInfluence(upper), std::nullopt);
+        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], a.value(), apos, beh) && ok;
+        continue;
+      }
+      if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && name == "stance") {
+        setParam(beh, "stance", upper, std::nullopt);
+        ctx.rewrite(Rewrite::PostureStance, apos, "posture stance= read as <stance type>");
+        continue;
+      }
+      if (beh.type == BehaviorType::FaceLexeme && local == "face" && (name == "side" || name == "au")) continue;
+      if (isIgnoredDraftAttribute(name)) {
+        ctx.rewrite(Rewrite::IgnoredAttributes, apos, "draft attribute " + std::string(name) + "= has no BML 1.0 equivalent; ignored");
+        continue;
+      }
+    }
+    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+                "unknown attribute " + std::string(name) + " on <" + std::string(local) + ">; ignored", beh.id);
+    ctx.out.items().back().code = "UNKNOWN_ATTRIBUTE";
+  }
+
+  if (beh.type == BehaviorType::Speech) ok = ok && readSpeechContent(ctx, el, beh);
+  if (beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) readPostureChildren(el, beh);
+  if (beh.type == BehaviorType::Face && beh.lexeme.empty()) readFaceLexemeChild(el, beh);
+
+  if (ok) {
+    const char* missing = nullptr;
+    if (hasLexeme(beh.type) && beh.lexeme.empty()) missing = "lexeme";
+    else if (needsTarget(beh.type) && (!beh.param("target") || beh.param("target")->text.empty())) missing = "target";
+    else if (beh.type == BehaviorType::FaceFacs && !beh.param("au")) missing = "au";
+    else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !beh.param("stance"))
+      missing = "<stance type>";
+    if (missing) {
+      if (beh.type == BehaviorType::FaceLexeme && local == "face") {
+        ctx.warning(BmlWarning::CANNOT_CREATE_BEHAVIOR, beh.pos,
+                    "draft <face type=\"" + draft_type + "\"> has no BML 1.0 face lexeme; behaviour dropped", beh.id);
+      } else {
+        ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
+                  "<" + std::string(local) + "> needs " + missing + "; behaviour dropped", beh.id);
+      }
+      ok = false;
+    }
+  }
+  if (!ok) {
+    state.dropped.insert(beh.id);
+    if (required) state.required_failed = true;
+    return true;
+  }
+  for (const ParamSpec& spec : paramSpecs(beh.type))
+    if (!spec.fallback.empty() && !beh.param(spec.name))
+      setParam(beh, spec.name, std::string(spec.fallback), parseNumber(spec.fallback));
+  state.block.behaviors.push_back(std::move(beh));
+  return true;
+}
+
+}  // namespace anima::markup::detail

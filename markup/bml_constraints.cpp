@@ -1,0 +1,234 @@
+// <constraint> (synchronize / before / after), <required>, and the resolution of every sync
+// reference of a block against its behaviours (bml-1.0.md §6, §7; EXPECTATIONS.md §4, §6).
+// Resolution is linear: each reference is checked once, then drops cascade along a reverse
+// dependency list (a worklist, no recursion) until nothing changes.
+#include <deque>
+#include <string>
+#include <unordered_map>
+
+#include "markup/behavior_types.h"
+#include "markup/detail/bml_context.h"
+#include "markup/sync_ref.h"
+
+namespace anima::markup::detail {
+namespace {
+
+bool readPoint(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr, SyncRef& out) {
+  std::string error;
+  out.pos = ctx.src.pos(el, attr);
+  if (!parseSyncRef(attr.value(), out, error)) {
+    ctx.error(BmlWarning::PARSING_FAILURE, out.pos,
+              "invalid sync reference \"" + normaliseSpace(attr.value()) + "\": " + error + "; constraint dropped");
+    return false;
+  }
+  if (out.isBlockStart() && out.offset_s < 0 && ctx.dialect != BmlDialect::Mindmakers) {
+    ctx.error(BmlWarning::PARSING_FAILURE, out.pos,
+              "time " + normaliseSpace(attr.value()) + " lies before the block start; constraint dropped");
+    return false;
+  }
+  return true;
+}
+
+enum class Resolution : uint8_t { Ok, External, UnknownBehavior, UnknownSync, DroppedTarget };
+
+struct Resolver {
+  const Block& block;
+  const BlockState& state;
+  std::unordered_map<std::string_view, size_t> index;
+
+  Resolver(const Block& b, const BlockState& s) : block(b), state(s) {
+    for (size_t i = 0; i < b.behaviors.size(); ++i) index.emplace(b.behaviors[i].id, i);
+  }
+
+  Resolution resolve(const SyncRef& ref, size_t& out_target) const {
+    if (ref.isBlockStart()) return Resolution::External;
+    if (!ref.block.empty() && ref.block != block.id) return Resolution::External;
+    auto it = index.find(ref.behavior);
+    if (it == index.end()) {
+      if (state.dropped.count(ref.behavior) || state.skipped.count(ref.behavior)) return Resolution::DroppedTarget;
+      return Resolution::UnknownBehavior;
+    }
+    out_target = it->second;
+    const Behavior& target = block.behaviors[it->second];
+    if (ref.iteration > 0) {
+      bool has_stroke = false;
+      for (std::string_view s : defaultSyncPoints(target.type)) has_stroke = has_stroke || s == "stroke";
+      return has_stroke && ref.iteration < target.number("repetition", 1) ? Resolution::Ok : Resolution::UnknownSync;
+    }
+    for (std::string_view s : defaultSyncPoints(target.type))
+      if (s == ref.sync) return Resolution::Ok;
+    for (const SpeechMarker& m : target.markers)
+      if (m.id == ref.sync) return Resolution::Ok;
+    return Resolution::UnknownSync;
+  }
+};
+
+std::string describe(const SyncRef& ref) { return "\"" + formatSyncRef(ref) + "\""; }
+
+}  // namespace
+
+void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required) {
+  std::string id = normaliseSpace(el.attribute("id").value());
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    std::string_view local = localName(c.name());
+    Constraint con;
+    con.id = id;
+    con.required = required;
+    con.pos = ctx.src.pos(c);
+    if (local == "synchronize") con.kind = ConstraintKind::Synchronize;
+    else if (local == "before") con.kind = ConstraintKind::Before;
+    else if (local == "after") con.kind = ConstraintKind::After;
+    else {
+      ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, con.pos,
+                  "<" + std::string(c.name()) + "> in <constraint> is not supported; ignored");
+      continue;
+    }
+    bool ok = true;
+    if (pugi::xml_attribute ref = c.attribute("ref")) {
+      con.has_ref = true;
+      ok = readPoint(ctx, c, ref, con.ref);
+    } else if (con.kind != ConstraintKind::Synchronize) {
+      ctx.error(BmlWarning::PARSING_FAILURE, con.pos, "<" + std::string(local) + "> needs ref; constraint dropped");
+      ok = false;
+    }
+    for (pugi::xml_node s = c.first_child(); s && ok; s = s.next_sibling()) {
+      if (s.type() != pugi::node_element) continue;
+      if (localName(s.name()) != "sync") {
+        ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.pos(s),
+                    "<" + std::string(s.name()) + "> in <" + std::string(local) + "> is not supported; ignored");
+        continue;
+      }
+      pugi::xml_attribute ref = s.attribute("ref");
+      if (!ref) {
+        ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(s), "<sync> in a constraint needs ref; constraint dropped");
+        ok = false;
+        break;
+      }
+      SyncRef term;
+      ok = readPoint(ctx, s, ref, term);
+      if (ok) con.terms.push_back(std::move(term));
+    }
+    if (ok) state.block.constraints.push_back(std::move(con));
+    else if (required) state.required_failed = true;
+  }
+}
+
+bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
+  Block& block = state.block;
+  const Resolver resolver(block, state);
+  const size_t n = block.behaviors.size();
+  std::vector<bool> drop(n, false);
+  struct Edge {
+    size_t dependent;
+    size_t binding;
+  };
+  std::vector<std::vector<Edge>> dependents(n);
+  std::deque<size_t> work;
+
+  for (size_t i = 0; i < n; ++i) {
+    const Behavior& beh = block.behaviors[i];
+    for (size_t b = 0; b < beh.syncs.size() && !drop[i]; ++b) {
+      const SyncRef& ref = beh.syncs[b].ref;
+      size_t target = 0;
+      switch (resolver.resolve(ref, target)) {
+        case Resolution::Ok:
+          if (target != i) dependents[target].push_back({i, b});
+          break;
+        case Resolution::External: break;
+        case Resolution::UnknownBehavior:
+          ctx.error(BmlWarning::PARSING_FAILURE, beh.syncs[b].pos,
+                    beh.syncs[b].sync + "=" + describe(ref) + " refers to unknown behaviour \"" + ref.behavior +
+                        "\"; behaviour dropped", beh.id);
+          drop[i] = true;
+          break;
+        case Resolution::UnknownSync:
+          ctx.error(BmlWarning::PARSING_FAILURE, beh.syncs[b].pos,
+                    beh.syncs[b].sync + "=" + describe(ref) + ": behaviour \"" + ref.behavior +
+                        "\" has no sync point \"" + ref.syncKey() + "\"; behaviour dropped", beh.id);
+          drop[i] = true;
+          break;
+        case Resolution::DroppedTarget:
+          ctx.warning(BmlWarning::IMPOSSIBLE_TO_SCHEDULE, beh.syncs[b].pos,
+                      beh.syncs[b].sync + "=" + describe(ref) + " refers to \"" + ref.behavior +
+                          "\", which was dropped or skipped; behaviour dropped", beh.id);
+          drop[i] = true;
+          break;
+      }
+    }
+    if (drop[i]) work.push_back(i);
+  }
+  while (!work.empty()) {
+    size_t j = work.front();
+    work.pop_front();
+    for (const Edge& e : dependents[j]) {
+      if (drop[e.dependent]) continue;
+      drop[e.dependent] = true;
+      const Behavior& beh = block.behaviors[e.dependent];
+      const SyncBinding& binding = beh.syncs[e.binding];
+      ctx.warning(BmlWarning::IMPOSSIBLE_TO_SCHEDULE, binding.pos,
+                  binding.sync + "=" + describe(binding.ref) + " refers to \"" + binding.ref.behavior +
+                      "\", which was dropped; behaviour dropped", beh.id);
+      work.push_back(e.dependent);
+    }
+  }
+
+  // Constraints: an unresolvable point is an error; a point on a dropped behaviour is removed.
+  auto pointUsable = [&](const SyncRef& ref, bool& out_error) {
+    size_t target = 0;
+    switch (resolver.resolve(ref, target)) {
+      case Resolution::Ok:
+        if (!drop[target]) return true;
+        break;
+      case Resolution::External: return true;
+      case Resolution::UnknownBehavior:
+        ctx.error(BmlWarning::PARSING_FAILURE, ref.pos,
+                  describe(ref) + " refers to unknown behaviour \"" + ref.behavior + "\"; constraint dropped");
+        out_error = true;
+        return false;
+      case Resolution::UnknownSync:
+        ctx.error(BmlWarning::PARSING_FAILURE, ref.pos,
+                  describe(ref) + ": behaviour \"" + ref.behavior + "\" has no sync point \"" + ref.syncKey() +
+                      "\"; constraint dropped");
+        out_error = true;
+        return false;
+      case Resolution::DroppedTarget: break;
+    }
+    ctx.warning(BmlWarning::IMPOSSIBLE_TO_SCHEDULE, ref.pos,
+                describe(ref) + " refers to \"" + ref.behavior + "\", which was dropped or skipped; term removed");
+    return false;
+  };
+  std::vector<Constraint> kept;
+  kept.reserve(block.constraints.size());
+  for (Constraint& con : block.constraints) {
+    bool error = false;
+    bool keep = !con.has_ref || pointUsable(con.ref, error);
+    std::vector<SyncRef> terms;
+    for (SyncRef& t : con.terms) {
+      if (error) break;
+      if (pointUsable(t, error)) terms.push_back(std::move(t));
+    }
+    con.terms = std::move(terms);
+    keep = keep && !error && !con.terms.empty();
+    if (keep) kept.push_back(std::move(con));
+    else if (con.required) state.required_failed = true;
+  }
+  block.constraints = std::move(kept);
+
+  std::vector<Behavior> live;
+  live.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!drop[i]) live.push_back(std::move(block.behaviors[i]));
+    else if (block.behaviors[i].required) state.required_failed = true;
+  }
+  block.behaviors = std::move(live);
+
+  if (state.required_failed) {
+    ctx.warning(BmlWarning::IMPOSSIBLE_TO_SCHEDULE, block.pos,
+                "a behaviour or constraint inside <required> was dropped; block \"" + block.id + "\" fails");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace anima::markup::detail

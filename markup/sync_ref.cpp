@@ -1,0 +1,152 @@
+// BML 1.0 sync-reference grammar (bml-1.0.md §6; OpenBMLParser SyncRef.java). Tokenised from the
+// right: offset first, then the ':'-separated parts.
+#include "markup/sync_ref.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "markup/detail/xml.h"
+
+namespace anima::markup {
+namespace {
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
+  while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// An unsigned decimal number (the sign is the reference's own).
+bool parseUnsigned(std::string_view s, double& out) {
+  s = trim(s);
+  if (s.empty() || !((s.front() >= '0' && s.front() <= '9') || s.front() == '.')) return false;
+  std::optional<double> v = detail::parseNumber(s);
+  if (!v) return false;
+  out = *v;
+  return true;
+}
+
+bool looksNumeric(std::string_view s) {
+  s = trim(s);
+  return !s.empty() && ((s.front() >= '0' && s.front() <= '9') || s.front() == '-' || s.front() == '+');
+}
+
+bool fail(std::string& out_error, std::string message) {
+  out_error = std::move(message);
+  return false;
+}
+
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
+  SourcePos pos = out.pos;
+  out = SyncRef{};
+  out.pos = pos;
+  std::string_view s = trim(text);
+  if (s.empty()) return fail(out_error, "empty sync reference");
+
+  // A bare offset from the block start.
+  if (std::optional<double> bare = detail::parseNumber(s)) {
+    if (std::fabs(*bare) > kMaxSyncOffset_s) return fail(out_error, "time out of range");
+    out.offset_s = *bare;
+    return true;
+  }
+  if (s.find(':') == std::string_view::npos) {
+    std::string lower = detail::toUpper(s);
+    if (looksNumeric(s) || s.front() == '.' || lower.find("NAN") != std::string::npos ||
+        lower.find("INF") != std::string::npos)
+      return fail(out_error, "not a finite number of seconds");
+    return fail(out_error, "sync reference has no sync id (expected beh:sync)");
+  }
+
+  // Trailing `sign number`, only to the right of the last ':'.
+  size_t last_colon = s.rfind(':');
+  std::string_view body = s;
+  bool has_sign = false;
+  for (size_t p = last_colon + 1; p < s.size(); ++p) {
+    if (s[p] != '+' && s[p] != '-') continue;
+    has_sign = true;
+    double magnitude = 0;
+    if (parseUnsigned(s.substr(p + 1), magnitude)) {
+      if (magnitude > kMaxSyncOffset_s) return fail(out_error, "offset out of range");
+      out.offset_s = s[p] == '-' ? -magnitude : magnitude;
+      body = s.substr(0, p);
+      has_sign = false;
+      break;
+    }
+  }
+  if (has_sign) return fail(out_error, "'+' or '-' in a sync reference must be followed by a finite number");
+
+  std::vector<std::string_view> parts;
+  for (size_t b = 0;;) {
+    size_t c = body.find(':', b);
+    parts.push_back(trim(body.substr(b, c == std::string_view::npos ? std::string_view::npos : c - b)));
+    if (c == std::string_view::npos) break;
+    b = c + 1;
+  }
+  for (std::string_view part : parts)
+    if (part.empty()) return fail(out_error, "empty part in sync reference (leading, trailing or double ':')");
+  if (parts.size() < 2) return fail(out_error, "sync reference has no sync id (expected beh:sync)");
+  if (parts.size() > 4) return fail(out_error, "too many ':' parts in sync reference (at most block:beh:stroke:n)");
+
+  auto iteration = [&](std::string_view t) -> bool {
+    std::optional<long> n = detail::parseInteger(t);
+    if (!n || *n < 1 || *n > 1000000) return fail(out_error, "iteration must be a positive integer");
+    out.iteration = static_cast<int>(*n);
+    return true;
+  };
+  if (parts.size() == 2) {
+    out.behavior = parts[0];
+    out.sync = parts[1];
+  } else if (parts.size() == 3) {
+    if (looksNumeric(parts[2])) {
+      if (parts[1] != "stroke") return fail(out_error, "only 'stroke' takes an iteration index");
+      if (!iteration(parts[2])) return false;
+      out.behavior = parts[0];
+      out.sync = parts[1];
+    } else {
+      out.block = parts[0];
+      out.behavior = parts[1];
+      out.sync = parts[2];
+    }
+  } else {
+    if (parts[2] != "stroke") return fail(out_error, "only 'stroke' takes an iteration index");
+    if (!iteration(parts[3])) return false;
+    out.block = parts[0];
+    out.behavior = parts[1];
+    out.sync = parts[2];
+  }
+  if (out.sync.find_first_of("+-") != std::string::npos)
+    return fail(out_error, "'+' or '-' in a sync reference must be followed by a finite number");
+  if (out.block.empty() && out.behavior == "bml" && out.sync == "start" && out.iteration == 0) {
+    out.behavior.clear();
+    out.sync.clear();
+  }
+  return true;
+}
+
+bool sameReference(const SyncRef& a, const SyncRef& b) {
+  return a.block == b.block && a.behavior == b.behavior && a.sync == b.sync &&
+         a.iteration == b.iteration && a.offset_s == b.offset_s;
+}
+
+std::string formatSyncRef(const SyncRef& ref) {
+  if (ref.isBlockStart()) return formatNumber(ref.offset_s);
+  std::string out;
+  if (!ref.block.empty()) out += ref.block + ":";
+  out += ref.behavior + ":" + ref.syncKey();
+  if (ref.offset_s > 0) out += "+" + formatNumber(ref.offset_s);
+  if (ref.offset_s < 0) out += "-" + formatNumber(-ref.offset_s);
+  return out;
+}
+
+}  // namespace anima::markup

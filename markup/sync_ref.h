@@ -1,0 +1,34 @@
+#pragma once
+// BML 1.0 sync references (bml-1.0.md §6; OpenBMLParser SyncRef.java / SyncRefTest.java):
+//
+//   syncref  ::= offset
+//              | [ blockId ":" ] behId ":" syncId [ sign offset ]
+//              | [ blockId ":" ] behId ":" "stroke" ":" iteration [ sign offset ]
+//
+// White space is allowed around ':' and the sign. Ids may contain '-', '+' and spaces, so a
+// trailing `sign number` is taken from the right of the last ':' only when the number parses;
+// a sign after the last ':' that is not followed by a number makes the reference invalid
+// (`beat1:custom-sync1`, `beh2:end+x`, and, deliberately unlike the reference parser, `beh2:end+`).
+// `bml:start+t` is the block start, the same as the bare offset `t`.
+
+#include <string>
+#include <string_view>
+
+#include "markup/ir.h"
+
+namespace anima::markup {
+
+// Offsets beyond this many seconds (about 11.6 days) are "out of range" (DESIGN.md).
+inline constexpr double kMaxSyncOffset_s = 1.0e6;
+
+// Parses `text` into out (pos is left untouched). Returns false with a one-line reason in
+// out_error when the text is not a valid reference; out is then unspecified.
+bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error);
+
+// Same point in time: equal block, behaviour, sync id, iteration and offset (positions ignored).
+bool sameReference(const SyncRef& a, const SyncRef& b);
+
+// Canonical text: "0.1" for a block offset, else "[block:]beh:sync[:n][+o|-o]".
+std::string formatSyncRef(const SyncRef& ref);
+
+}  // namespace anima::markup
