@@ -390,7 +390,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       if (beh.type == BehaviorType::FaceLexeme && local == "face" && (name == "side" || name == "au")) continue;
       if (isIgnoredDraftAttribute(name)) {
-        ctx.rewrite(Rewrite::IgnoredAttributes, apos, "draft attribute " + std::string(name) + "= has no BML 1.0 equivalent; ignored");
+        ctx.rewrite(Rewrite::IgnoredAttributes, apos, "draft attributes with no BML 1.0 equivalent are ignored (first: " + std::string(name) + "=)");
         continue;
       }
     }
