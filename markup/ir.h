@@ -127,6 +127,9 @@ struct Block {
   double submit_delay_s = 0.0;
   // MPML3D Task priority (higher pre-empts lower); 0 elsewhere.
   int priority = 0;
+  // The dialect the block was written in: "" (BML 1.0), "draft1", "vienna", "mindmakers",
+  // "smartbody". Feedback reports the dialect's default sync points as well (EXPECTATIONS §2).
+  std::string dialect;
 };
 
 // Declared event of FML/MPML documents, with its initial value.

@@ -1,5 +1,6 @@
 #include "realizer/session.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace anima::realizer {
@@ -69,12 +70,15 @@ std::vector<FeedbackEvent> Session::feedback() const {
     for (const auto& pb : p.behaviors) {
       const markup::Behavior& beh = p.ir(pb);
       const std::string& who = beh.character.empty() ? character : beh.character;
+      // An interrupted behaviour that had started winds down: its remaining points are
+      // reported at the interruption. One that had not started reports nothing.
+      const double beh_start = p.start_s + p.syncs[pb.first_sync].time_s;
+      if (interrupted && beh_start > p.end_s + 1e-9) continue;
       for (uint32_t k = 0; k < pb.sync_count; ++k) {
         const scheduler::SyncTime& s = p.syncs[pb.first_sync + k];
-        double global = p.start_s + s.time_s;
-        if (interrupted ? global >= p.end_s - 1e-9 : global > p.end_s + 1e-9) continue;
+        double global = std::min(p.start_s + s.time_s, p.end_s);
         push(global, seq, FeedbackKind::SyncPoint,
-             syncPointLine(b.id + ":" + beh.id + ":" + s.key, s.time_s, global, who));
+             syncPointLine(b.id + ":" + beh.id + ":" + s.key, global - p.start_s, global, who));
       }
     }
     push(p.end_s, seq, FeedbackKind::BlockEnd, blockProgressLine(b.id + ":end", p.end_s, character));

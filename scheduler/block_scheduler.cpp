@@ -46,6 +46,36 @@ int headRepetition(const markup::Behavior& b) {
 
 std::string qualified(const markup::Block& block, const markup::Behavior& b) { return block.id + ":" + b.id; }
 
+// Older dialects report the seven gesture points for more types (draft 1.0: face, gaze and
+// posture; the Vienna draft: every type). They are aliases of the BML 1.0 points: the stroke
+// of a face is its attack peak, of a gaze or posture the moment it is reached.
+void addDialectAliases(const markup::Block& block, const markup::Behavior& beh, std::vector<SyncTime>& syncs,
+                       size_t first) {
+  if (block.dialect != "draft1" && block.dialect != "vienna") return;
+  auto find = [&](std::string_view key) -> int {
+    for (size_t i = first; i < syncs.size(); ++i)
+      if (syncs[i].key == key) return static_cast<int>(i);
+    return -1;
+  };
+  if (find("stroke") >= 0) return;  // already a gesture-like list
+  const bool face = beh.type == BehaviorType::FaceLexeme || beh.type == BehaviorType::FaceFacs ||
+                    beh.type == BehaviorType::Face;
+  const bool held = beh.type == BehaviorType::Gaze || beh.type == BehaviorType::Posture;
+  if (!face && !held && block.dialect != "vienna") return;
+  const char* anchor = face ? "attackPeak" : held ? "ready" : "start";
+  int a = find(anchor);
+  if (a < 0) return;
+  const double t = syncs[a].time_s;
+  std::vector<SyncTime> extra;
+  for (const char* k : {"ready", "strokeStart", "stroke", "strokeEnd"})
+    if (find(k) < 0) extra.push_back({k, t});
+  syncs.insert(syncs.begin() + a + 1, extra.begin(), extra.end());
+  if (find("relax") < 0) {
+    int e = find("end");
+    if (e >= 0) syncs.insert(syncs.begin() + e, SyncTime{"relax", syncs[e].time_s});
+  }
+}
+
 class BlockSolver {
  public:
   BlockSolver(std::shared_ptr<const markup::Block> block, const BlockContext& ctx, markup::Diagnostics& diag)
@@ -419,6 +449,8 @@ bool BlockSolver::run(BlockPlan& out) {
         out.syncs.push_back({state_[i].keys[k], v});
         end = std::max(end, v);
       }
+      addDialectAliases(b_, b_.behaviors[i], out.syncs, pb.first_sync);
+      pb.sync_count = static_cast<uint32_t>(out.syncs.size() - pb.first_sync);
       out.behaviors.push_back(pb);
     }
     out.planned_end_s = end;
