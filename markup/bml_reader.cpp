@@ -20,6 +20,18 @@ std::string dialectCode(BmlDialect dialect) {
   return "DIALECT_BML";
 }
 
+// Block::dialect (markup/ir.h).
+std::string dialectName(BmlDialect dialect) {
+  switch (dialect) {
+    case BmlDialect::Bml10: return "";
+    case BmlDialect::Draft1: return "draft1";
+    case BmlDialect::Vienna: return "vienna";
+    case BmlDialect::Mindmakers: return "mindmakers";
+    case BmlDialect::SmartBody: return "smartbody";
+  }
+  return "";
+}
+
 // Next node in document order below root, without recursion.
 pugi::xml_node nextInTree(pugi::xml_node n, pugi::xml_node root) {
   if (n.first_child()) return n.first_child();
@@ -103,6 +115,7 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
 void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_doc) {
   Block block;
   block.pos = ctx.src.pos(el);
+  block.dialect = dialectName(ctx.dialect);
   ctx.block_id.clear();
   ctx.character.clear();
   pugi::xml_attribute id_attr = el.attribute("id");

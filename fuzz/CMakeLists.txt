@@ -1,0 +1,49 @@
+# libFuzzer targets (clang only; -DANIMA_FUZZ=ON). The ASan/UBSan flags come from ANIMA_SANITIZE.
+# Each target gets a CTest test fuzz/<name> that runs for ANIMA_FUZZ_SECONDS on a seed corpus
+# copied into the build tree (so new inputs found by a run never land in the source tree).
+#
+# Add a reader's target with one line:  anima_fuzz_target(fml fuzz_fml.cpp fml)
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ANIMA_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+# anima_fuzz_target(name source seed_dir [libraries...])
+#   name      test and executable suffix: fuzz_<name>, CTest fuzz/<name>
+#   source    file in fuzz/
+#   seed_dir  folder under tests/data/conformance whose files seed the corpus
+function(anima_fuzz_target name source seed_dir)
+  set(target fuzz_${name})
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+  set(libs ${ARGN})
+  if(NOT libs)
+    set(libs anima_markup)
+  endif()
+  target_link_libraries(${target} PRIVATE ${libs})
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  anima_warnings(${target})
+
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
+  file(GLOB_RECURSE seeds ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.xml
+                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.bml
+                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.fml
+                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.vhml
+                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.mpml)
+  file(MAKE_DIRECTORY ${corpus})
+  set(n 0)
+  foreach(seed ${seeds})
+    math(EXPR n "${n} + 1")
+    get_filename_component(base ${seed} NAME)
+    configure_file(${seed} ${corpus}/seed-${n}-${base} COPYONLY)
+  endforeach()
+
+  if(ANIMA_TESTS)
+    add_test(NAME fuzz/${name}
+             COMMAND ${target} -max_total_time=${ANIMA_FUZZ_SECONDS} -timeout=1 -rss_limit_mb=2048
+                     -print_final_stats=1 ${corpus})
+    set_tests_properties(fuzz/${name} PROPERTIES TIMEOUT 0 LABELS fuzz)
+  endif()
+endfunction()
+
+anima_fuzz_target(bml fuzz_bml.cpp bml anima_markup)
