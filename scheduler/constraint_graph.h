@@ -4,7 +4,8 @@
 // cycle means the system is infeasible; the solver then returns the cycle's edge owners so the
 // caller can drop the fewest behaviours. Every call is bounded: O(nodes * edges).
 //
-// Equalities are two opposite edges. Node 0 is the block start.
+// Equalities are two opposite edges. Node 0 is the block start; every node must be reachable
+// from it (the block scheduler adds t >= block start for each point), or it is left at 0.
 
 #include <cstdint>
 #include <vector>

@@ -1,0 +1,228 @@
+// The sync-point solver: least solutions of difference constraints, cycles, and the block
+// scheduler's rules (holds stretch, defaults kept, conflicts drop the fewest behaviours).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "scheduler/block_scheduler.h"
+#include "scheduler/constraint_graph.h"
+#include "scheduler/lexicon.h"
+#include "scheduler/speech_timing.h"
+
+using namespace anima;
+using scheduler::ConstraintGraph;
+
+namespace {
+
+markup::SyncRef blockAt(double t) {
+  markup::SyncRef r;
+  r.offset_s = t;
+  return r;
+}
+markup::SyncRef ref(const std::string& beh, const std::string& sync, double offset = 0) {
+  markup::SyncRef r;
+  r.behavior = beh;
+  r.sync = sync;
+  r.offset_s = offset;
+  return r;
+}
+markup::Behavior behavior(const std::string& id, markup::BehaviorType type, const std::string& lexeme = "") {
+  markup::Behavior b;
+  b.id = id;
+  b.type = type;
+  b.lexeme = lexeme;
+  return b;
+}
+void bind(markup::Behavior& b, const std::string& sync, markup::SyncRef r) { b.syncs.push_back({sync, r, {}}); }
+
+struct Solved {
+  bool ok = false;
+  scheduler::BlockPlan plan;
+  markup::Diagnostics diags;
+  double at(const std::string& beh, const std::string& key) const { return plan.timeOf(beh, key); }
+};
+
+Solved solve(markup::Block block) {
+  static scheduler::TextSpeechModel speech;
+  static scheduler::Scene scene = scheduler::defaultScene();
+  block.id = "bml1";
+  Solved s;
+  scheduler::BlockContext ctx;
+  ctx.speech = &speech;
+  ctx.scene = &scene;
+  ctx.file = "t.bml";
+  s.ok = scheduler::scheduleBlock(std::make_shared<const markup::Block>(std::move(block)), ctx, s.plan, s.diags);
+  return s;
+}
+
+}  // namespace
+
+TEST_SUITE("scheduler") {
+
+TEST_CASE("constraintGraphFindsLeastSolution") {
+  ConstraintGraph g;
+  int a = g.addNode(), b = g.addNode(), c = g.addNode();
+  g.addEdge(0, a, 1.0, 0);      // a >= 1
+  g.addEdge(a, b, 2.0, 0);      // b >= a + 2
+  g.addEquality(c, b, 0.5, 0);  // c == b + 0.5
+  REQUIRE(g.solve());
+  CHECK(g.times()[a] == doctest::Approx(1.0));
+  CHECK(g.times()[b] == doctest::Approx(3.0));
+  CHECK(g.times()[c] == doctest::Approx(3.5));
+}
+
+TEST_CASE("constraintGraphReportsPositiveCycleWithItsOwners") {
+  ConstraintGraph g;
+  int a = g.addNode(), b = g.addNode();
+  g.addEdge(0, a, 0.0, 7);   // nodes are reached from the block start
+  g.addEdge(a, b, 1.0, 7);   // b >= a + 1
+  g.addEdge(b, a, -0.5, 9);  // a >= b - 0.5  -> contradiction
+  CHECK_FALSE(g.solve());
+  CHECK(g.cycleOwners() == std::vector<int>{7, 9});
+}
+
+TEST_CASE("constraintGraphIncrementalRejectsConflictAndRestores") {
+  ConstraintGraph g;
+  int a = g.addNode();
+  g.addEquality(a, 0, 2.0, 0);
+  REQUIRE(g.solve());
+  int mark = g.edgeCount();
+  g.addEquality(a, 0, 3.0, 1);
+  CHECK_FALSE(g.resolveIncremental(mark));
+  g.removeEdgesFrom(mark);
+  CHECK(g.times()[a] == doctest::Approx(2.0));
+}
+
+TEST_CASE("unconstrainedGestureStartsAtBlockStartWithDefaultPhases") {
+  markup::Block b;
+  b.behaviors.push_back(behavior("g1", markup::BehaviorType::Gesture, "BEAT"));
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  const auto* lex = scheduler::findLexiconEntry(markup::BehaviorType::Gesture, "BEAT");
+  CHECK(s.at("g1", "start") == doctest::Approx(0.0));
+  CHECK(s.at("g1", "ready") == doctest::Approx(lex->phases[0].default_s));
+}
+
+TEST_CASE("strokeOnMarkerStretchesTheHoldNotThePreparation") {
+  markup::Block b;
+  auto g = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
+  bind(g, "stroke", blockAt(3.0));
+  bind(g, "start", blockAt(0.0));
+  b.behaviors.push_back(g);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  const auto* lex = scheduler::findLexiconEntry(markup::BehaviorType::Gesture, "BEAT");
+  CHECK(s.at("g1", "stroke") == doctest::Approx(3.0));
+  CHECK(s.at("g1", "ready") == doctest::Approx(lex->phases[0].default_s));
+  CHECK(s.at("g1", "strokeStart") == doctest::Approx(3.0 - lex->phases[2].default_s));
+}
+
+TEST_CASE("headRepetitionAddsIterationStrokes") {
+  markup::Block b;
+  auto h = behavior("h1", markup::BehaviorType::Head, "NOD");
+  h.params.push_back({"repetition", "3", 3, true});
+  b.behaviors.push_back(h);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  CHECK(s.at("h1", "stroke:1") > s.at("h1", "stroke"));
+  CHECK(s.at("h1", "stroke:2") > s.at("h1", "stroke:1"));
+  CHECK(std::isnan(s.at("h1", "stroke:3")));
+  CHECK(s.at("h1", "strokeEnd") > s.at("h1", "stroke:2"));
+}
+
+TEST_CASE("speechEndTimedStartsItsDurationEarlier") {
+  markup::Block b;
+  auto sp = behavior("s1", markup::BehaviorType::Speech);
+  sp.text = "Welcome to my humble abode";
+  bind(sp, "end", blockAt(5.0));
+  b.behaviors.push_back(sp);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  double d = scheduler::TextSpeechModel::wordStarts(sp.text).back();
+  CHECK(s.at("s1", "start") == doctest::Approx(5.0 - d));
+}
+
+TEST_CASE("endBeforeStartDropsOnlyThatBehaviour") {
+  markup::Block b;
+  auto h = behavior("nod1", markup::BehaviorType::Head, "NOD");
+  bind(h, "start", blockAt(2.0));
+  bind(h, "end", blockAt(0.0));
+  b.behaviors.push_back(h);
+  b.behaviors.push_back(behavior("g1", markup::BehaviorType::Gesture, "BEAT"));
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  REQUIRE(s.plan.behaviors.size() == 1);
+  CHECK(s.plan.ir(s.plan.behaviors[0]).id == "g1");
+  REQUIRE(s.diags.size() == 1);
+  CHECK(s.diags.items()[0].bml_type == markup::BmlWarning::IMPOSSIBLE_TO_SCHEDULE);
+  CHECK(s.diags.items()[0].feedback_id == "bml1:nod1");
+}
+
+TEST_CASE("impossibleRequiredFailsTheBlock") {
+  markup::Block b;
+  auto h = behavior("nod1", markup::BehaviorType::Head, "NOD");
+  h.required = true;
+  bind(h, "start", blockAt(2.0));
+  bind(h, "end", blockAt(1.0));
+  b.behaviors.push_back(h);
+  Solved s = solve(b);
+  CHECK_FALSE(s.ok);
+  REQUIRE(s.diags.size() == 1);
+  CHECK(s.diags.items()[0].feedback_id == "bml1");
+}
+
+TEST_CASE("timingCycleIsFoundAndBroken") {
+  markup::Block b;
+  auto g1 = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
+  auto g2 = behavior("g2", markup::BehaviorType::Gesture, "BEAT");
+  bind(g1, "start", ref("g2", "end", 1.0));
+  bind(g2, "start", ref("g1", "end", 1.0));
+  b.behaviors.push_back(g1);
+  b.behaviors.push_back(g2);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  // Dropping either one leaves the other referring to a dropped behaviour: both go, each named.
+  CHECK(s.plan.behaviors.empty());
+  REQUIRE(s.diags.size() == 2);
+  CHECK(s.diags.items()[0].bml_type == markup::BmlWarning::IMPOSSIBLE_TO_SCHEDULE);
+  CHECK(s.diags.items()[0].feedback_id != s.diags.items()[1].feedback_id);
+}
+
+TEST_CASE("dependentOfDroppedBehaviourIsDroppedToo") {
+  markup::Block b;
+  auto g = behavior("g1", markup::BehaviorType::Gesture, "NO_SUCH_LEXEME");
+  auto h = behavior("h1", markup::BehaviorType::Head, "NOD");
+  bind(h, "start", ref("g1", "stroke"));
+  b.behaviors.push_back(g);
+  b.behaviors.push_back(h);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  CHECK(s.plan.behaviors.empty());
+  REQUIRE(s.diags.size() == 2);
+  CHECK(s.diags.items()[0].bml_type == markup::BmlWarning::CANNOT_CREATE_BEHAVIOR);
+  CHECK(s.diags.items()[1].bml_type == markup::BmlWarning::IMPOSSIBLE_TO_SCHEDULE);
+}
+
+TEST_CASE("unknownTargetIsNoSuchTarget") {
+  markup::Block b;
+  auto g = behavior("gaze1", markup::BehaviorType::Gaze);
+  g.params.push_back({"target", "nowhere", 0, false});
+  b.behaviors.push_back(g);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  CHECK(s.plan.behaviors.empty());
+  REQUIRE(s.diags.size() == 1);
+  CHECK(s.diags.items()[0].bml_type == markup::BmlWarning::NO_SUCH_TARGET);
+}
+
+TEST_CASE("textModelCountsSyllablesAndPauses") {
+  CHECK(scheduler::TextSpeechModel::syllables("welcome") == 2);
+  CHECK(scheduler::TextSpeechModel::syllables("humble") == 2);
+  CHECK(scheduler::TextSpeechModel::syllables("abode") == 2);
+  auto plain = scheduler::TextSpeechModel::wordStarts("one two");
+  auto comma = scheduler::TextSpeechModel::wordStarts("one, two");
+  CHECK(comma[1] - plain[1] == doctest::Approx(scheduler::TextSpeechModel::kCommaPause_s));
+}
+
+}  // TEST_SUITE
