@@ -302,3 +302,23 @@ TEST_SUITE("markup") {
     checkAt(r.first("UNKNOWN_SYNC_POINT"), Severity::Warning, 2, 32);
   }
 }
+
+#include "markup/vocabulary.h"
+
+TEST_SUITE("markup") {
+  TEST_CASE("bmlVocabularyListsEveryCoreBehaviourAndTheDialectForms") {
+    std::vector<VocabularyEntry> all = readerVocabulary();
+    auto has = [&](std::string_view kind, std::string_view name) {
+      for (const VocabularyEntry& e : all)
+        if (e.language == "bml" && e.kind == kind && e.name == name) return true;
+      return false;
+    };
+    for (int t = 0; t < kBehaviorTypeCount; ++t)
+      CHECK(has("element", behaviorTypeName(static_cast<BehaviorType>(t))));
+    for (const char* a : {"start", "ready", "strokeStart", "stroke", "strokeEnd", "relax", "end", "attackPeak",
+                          "stroke_start", "repeats", "hand", "modality", "character", "composition"})
+      CHECK(has("attribute", a));
+    CHECK(has("element", "tm"));
+    CHECK(has("element", "constraint"));
+  }
+}
