@@ -1,7 +1,7 @@
 // Jacobian IK by damped least squares (Buss 2004, "Introduction to inverse kinematics with
 // Jacobian transpose, pseudoinverse and damped least squares methods"; Wampler 1986,
 // Nakamura & Hanafusa 1986): dtheta = J^T (J J^T + lambda^2 I)^-1 e, position rows only, so the
-// solve is one symmetric 3x3 system per iteration.
+// solve is one symmetric 3x3 system per iteration; steps backtrack (halve) when the error grows.
 #include <cmath>
 
 #include "body/ik.h"
@@ -118,12 +118,24 @@ bool JacobianIkJob::run() const {
       delta[d] = glm::dot(cols[d], f);
       largest = glm::max(largest, std::fabs(delta[d]));
     }
-    const float scale = largest > max_step_rad ? max_step_rad / largest : 1.0f;
-    for (std::size_t d = 0; d < nd; ++d) {
-      c.angles_rad[d] = glm::clamp(c.angles_rad[d] + delta[d] * scale, c.dofs[d].min_rad, c.dofs[d].max_rad);
+    // Step with backtracking: near singular poses a full DLS step can overshoot (and, against a
+    // limit, cycle); halve it until the error does not grow.
+    float scale = largest > max_step_rad ? max_step_rad / largest : 1.0f;
+    float saved[kMaxDofs];
+    for (std::size_t d = 0; d < nd; ++d) saved[d] = c.angles_rad[d];
+    for (int attempt = 0;; ++attempt) {
+      for (std::size_t d = 0; d < nd; ++d) {
+        c.angles_rad[d] = glm::clamp(saved[d] + delta[d] * scale, c.dofs[d].min_rad, c.dofs[d].max_rad);
+      }
+      const glm::vec3 trial = dofFk(c, axes, pivots, nullptr);
+      const float trial_error = glm::length(target - trial);
+      if (trial_error <= error || attempt == 4) {
+        end = trial;
+        error = trial_error;
+        break;
+      }
+      scale *= 0.5f;
     }
-    end = dofFk(c, axes, pivots, nullptr);
-    error = glm::length(target - end);
   }
   if (out != nullptr) {
     out->error_m = error;
