@@ -1,0 +1,164 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "body/dual_quat.h"
+#include "body/morph.h"
+#include "body/skinning.h"
+#include "body/transform.h"
+#include "test_util.h"
+
+using namespace anima::body;
+using anima::body::test::deg;
+
+namespace {
+
+// A cylinder of radius 0.1 m along +X from 0 to 2, its joint at x = 1: bone 0 holds x < 1, bone 1
+// x > 1, with weights blending linearly over [0.5, 1.5].
+struct Cylinder {
+  std::vector<glm::vec3> positions, normals;
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights;
+  static constexpr float kRadius = 0.1f;
+  Cylinder(int rings = 41, int segments = 16) {
+    for (int r = 0; r < rings; ++r) {
+      const float x = 2.0f * static_cast<float>(r) / static_cast<float>(rings - 1);
+      const float w1 = glm::clamp(x - 0.5f, 0.0f, 1.0f);
+      for (int s = 0; s < segments; ++s) {
+        const float a = 2.0f * 3.14159265f * static_cast<float>(s) / static_cast<float>(segments);
+        const glm::vec3 n(0.0f, std::cos(a), std::sin(a));
+        positions.push_back(glm::vec3(x, 0, 0) + n * kRadius);
+        normals.push_back(n);
+        joints.insert(joints.end(), {0, 1, 0, 0});
+        weights.insert(weights.end(), {1.0f - w1, w1, 0.0f, 0.0f});
+      }
+    }
+  }
+};
+
+// Mean distance from the X axis of the vertices at x = 1 (the middle ring).
+float middleRadius(const std::vector<glm::vec3>& skinned, int rings = 41, int segments = 16) {
+  float sum = 0.0f;
+  const int ring = rings / 2;
+  for (int s = 0; s < segments; ++s) {
+    const glm::vec3 p = skinned[static_cast<std::size_t>(ring * segments + s)];
+    sum += std::sqrt(p.y * p.y + p.z * p.z);
+  }
+  return sum / static_cast<float>(segments);
+}
+
+}  // namespace
+
+TEST_SUITE("body") {
+
+TEST_CASE("dqsKeepsTheVolumeOfATwistedJointWhereLbsCollapsesIt") {
+  Cylinder c;
+  // Bone 1 twisted 180 degrees about the cylinder's own axis (X), pivot on the axis.
+  const glm::quat twist = glm::angleAxis(deg(180), glm::vec3(1, 0, 0));
+  const glm::mat4 mats[2] = {glm::mat4(1.0f), glm::mat4_cast(twist)};
+  const DualQuat dqs[2] = {DualQuat{}, DualQuat::fromRigid(twist, glm::vec3(0))};
+  std::vector<glm::vec3> lbs(c.positions.size()), lbs_n(c.positions.size());
+  std::vector<glm::vec3> dq(c.positions.size()), dq_n(c.positions.size());
+  REQUIRE(SkinningJob{4, mats, c.joints, c.weights, c.positions, c.normals, lbs, lbs_n}.run());
+  REQUIRE(DqSkinningJob{4, dqs, c.joints, c.weights, c.positions, c.normals, dq, dq_n}.run());
+  const float r_lbs = middleRadius(lbs), r_dqs = middleRadius(dq);
+  MESSAGE("middle radius: rest ", Cylinder::kRadius, ", LBS ", r_lbs, ", DQS ", r_dqs);
+  CHECK(r_lbs < 0.01f * Cylinder::kRadius);                       // candy-wrapper collapse
+  CHECK(r_dqs == doctest::Approx(Cylinder::kRadius).epsilon(1e-3));  // radius kept
+  // DQS keeps every ring's radius and normals unit length.
+  for (std::size_t v = 0; v < dq.size(); ++v) {
+    CHECK(std::sqrt(dq[v].y * dq[v].y + dq[v].z * dq[v].z) == doctest::Approx(Cylinder::kRadius).epsilon(1e-3));
+    CHECK(glm::length(dq_n[v]) == doctest::Approx(1.0f).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("skinningKernelsMatchAScalarReferenceForEveryInfluenceCount") {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const int joints = 12;
+  std::vector<glm::mat4> mats(joints);
+  std::vector<DualQuat> dqs(joints);
+  for (int j = 0; j < joints; ++j) {
+    const glm::quat q = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+    const glm::vec3 t(u(rng), u(rng), u(rng));
+    dqs[j] = DualQuat::fromRigid(q, t);
+    mats[j] = toMatrix(dqs[j]);
+  }
+  for (int k = 1; k <= kMaxSkinInfluences; ++k) {
+    const std::size_t n = 37;  // not a multiple of 4: exercises the tails
+    std::vector<glm::vec3> pos(n), nrm(n);
+    std::vector<std::uint16_t> idx(n * k);
+    std::vector<float> w(n * k);
+    for (std::size_t v = 0; v < n; ++v) {
+      pos[v] = {u(rng), u(rng), u(rng)};
+      nrm[v] = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+      float sum = 0.0f;
+      for (int i = 0; i < k; ++i) {
+        idx[v * k + i] = static_cast<std::uint16_t>(rng() % joints);
+        w[v * k + i] = 0.1f + std::fabs(u(rng));
+        sum += w[v * k + i];
+      }
+      for (int i = 0; i < k; ++i) w[v * k + i] /= sum;
+    }
+    REQUIRE(validateInfluences(idx, joints));
+    std::vector<glm::vec3> op(n), on(n), dp(n), dn(n);
+    REQUIRE(SkinningJob{k, mats, idx, w, pos, nrm, op, on}.run());
+    REQUIRE(DqSkinningJob{k, dqs, idx, w, pos, nrm, dp, dn}.run());
+    for (std::size_t v = 0; v < n; ++v) {
+      glm::mat4 m(0.0f);
+      DualQuat b = dqs[idx[v * k]] * w[v * k];
+      for (int i = 0; i < k; ++i) m += mats[idx[v * k + i]] * w[v * k + i];
+      for (int i = 1; i < k; ++i) {
+        const DualQuat& q = dqs[idx[v * k + i]];
+        const float s = glm::dot(q.real, dqs[idx[v * k]].real) < 0 ? -1.0f : 1.0f;
+        b = b + q * (s * w[v * k + i]);
+      }
+      b = normalize(b);
+      CHECK(glm::length(op[v] - glm::vec3(m * glm::vec4(pos[v], 1))) < 1e-4f);
+      CHECK(glm::length(on[v] - glm::mat3(m) * nrm[v]) < 1e-4f);
+      CHECK(glm::length(dp[v] - transformPoint(b, pos[v])) < 1e-4f);
+      CHECK(glm::length(dn[v] - transformVector(b, nrm[v])) < 1e-4f);
+    }
+  }
+}
+
+TEST_CASE("skinningValidateRejectsBadSizesAndCounts") {
+  const glm::mat4 mats[1] = {glm::mat4(1.0f)};
+  std::vector<glm::vec3> pos(2), out(2), none;
+  std::vector<std::uint16_t> idx(8, 0);
+  std::vector<float> w(8, 0.25f);
+  CHECK(SkinningJob{4, mats, idx, w, pos, none, out, none}.validate());
+  CHECK_FALSE(SkinningJob{9, mats, idx, w, pos, none, out, none}.validate());
+  CHECK_FALSE(SkinningJob{3, mats, idx, w, pos, none, out, none}.validate());
+  CHECK_FALSE(SkinningJob{4, {}, idx, w, pos, none, out, none}.validate());
+  CHECK_FALSE(SkinningJob{4, mats, idx, w, pos, pos, out, none}.validate());
+  idx[3] = 1;
+  CHECK_FALSE(validateInfluences(idx, 1));
+}
+
+TEST_CASE("morphAddsWeightedDenseAndSparseDeltas") {
+  const std::size_t n = 600;  // spans several blocks
+  std::vector<glm::vec3> base(n), base_n(n, glm::vec3(0, 0, 1));
+  for (std::size_t v = 0; v < n; ++v) base[v] = {float(v), 0, 0};
+  std::vector<glm::vec3> d0(n, glm::vec3(0, 1, 0)), d0n(n, glm::vec3(0.1f, 0, 0));
+  std::vector<glm::vec3> d1(n, glm::vec3(0, 0, 2));
+  const std::vector<std::uint32_t> sparse_idx = {3, 599};
+  const std::vector<glm::vec3> sparse_d = {{1, 0, 0}, {0, 0, -1}};
+  const MorphTargetView targets[] = {{{}, d0, d0n}, {{}, d1, {}}, {sparse_idx, sparse_d, {}}};
+  const float weights[] = {0.5f, 0.0f, 2.0f};
+  std::vector<glm::vec3> out(n), out_n(n);
+  MorphJob job{base, base_n, targets, weights, out, out_n};
+  REQUIRE(job.run());
+  CHECK(glm::length(out[10] - glm::vec3(10, 0.5f, 0)) < 1e-6f);
+  CHECK(glm::length(out[3] - glm::vec3(5, 0.5f, 0)) < 1e-6f);
+  CHECK(glm::length(out[599] - glm::vec3(599, 0.5f, -2)) < 1e-4f);
+  CHECK(glm::length(out_n[200] - glm::vec3(0.05f, 0, 1)) < 1e-6f);
+  const std::vector<std::uint32_t> bad_idx = {3, 600};
+  const MorphTargetView bad[] = {{bad_idx, sparse_d, {}}};
+  const float one[] = {1.0f};
+  CHECK_FALSE(MorphJob{base, base_n, bad, one, out, out_n}.validate());
+}
+
+}  // TEST_SUITE
