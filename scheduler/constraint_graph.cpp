@@ -12,13 +12,13 @@ constexpr double kUnset = -std::numeric_limits<double>::infinity();
 }  // namespace
 
 int ConstraintGraph::addNode() {
-  adjacency_start_dirty_ = true;
+  out_.emplace_back();
   return nodes_++;
 }
 
 int ConstraintGraph::addEdge(int from, int to, double weight_s, int owner) {
   edges_.push_back({from, to, weight_s, owner});
-  adjacency_start_dirty_ = true;
+  out_[static_cast<size_t>(from)].push_back(static_cast<int>(edges_.size()) - 1);
   return static_cast<int>(edges_.size()) - 1;
 }
 
@@ -28,24 +28,27 @@ void ConstraintGraph::addEquality(int a, int b, double offset_s, int owner) {
 }
 
 void ConstraintGraph::removeEdgesFrom(int first_edge) {
-  if (first_edge < static_cast<int>(edges_.size())) {
-    edges_.resize(static_cast<size_t>(first_edge));
-    adjacency_start_dirty_ = true;
+  // Edges are removed newest first, so each is the last of its node's list.
+  while (static_cast<int>(edges_.size()) > first_edge) {
+    out_[static_cast<size_t>(edges_.back().from)].pop_back();
+    edges_.pop_back();
   }
 }
 
-void ConstraintGraph::rebuildAdjacency() {
-  adj_start_.assign(static_cast<size_t>(nodes_) + 1, 0);
-  for (const auto& e : edges_) ++adj_start_[static_cast<size_t>(e.from) + 1];
-  for (int i = 0; i < nodes_; ++i) adj_start_[i + 1] += adj_start_[i];
-  adj_.assign(edges_.size(), 0);
-  std::vector<int> fill(adj_start_.begin(), adj_start_.end() - 1);
-  for (size_t i = 0; i < edges_.size(); ++i) adj_[fill[edges_[i].from]++] = static_cast<int>(i);
-  adjacency_start_dirty_ = false;
+// A loop in the predecessor graph means a positive cycle (Tarjan's early test): found long
+// before the |V| relaxation bound on the small graphs blocks make.
+bool ConstraintGraph::predecessorsLoop(int node) const {
+  int v = node;
+  for (int i = 0; i <= nodes_; ++i) {
+    int pe = pred_edge_[v];
+    if (pe < 0) return false;
+    v = edges_[pe].from;
+    if (v == node) return true;
+  }
+  return false;
 }
 
 bool ConstraintGraph::solve() {
-  if (adjacency_start_dirty_) rebuildAdjacency();
   dist_.assign(nodes_, kUnset);
   pred_edge_.assign(nodes_, -1);
   relax_count_.assign(nodes_, 0);
@@ -62,7 +65,6 @@ bool ConstraintGraph::solve() {
 }
 
 bool ConstraintGraph::resolveIncremental(int first_new_edge) {
-  if (adjacency_start_dirty_) rebuildAdjacency();
   std::vector<double> saved = dist_;
   std::vector<int> saved_pred = pred_edge_;
   dist_.resize(nodes_, 0.0);
@@ -94,13 +96,15 @@ bool ConstraintGraph::run(std::vector<int>& queue) {
       head = 0;
     }
     if (dist_[u] == kUnset) continue;
-    for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) {
-      const Edge& e = edges_[adj_[k]];
+    for (int ei : out_[static_cast<size_t>(u)]) {
+      const Edge& e = edges_[ei];
       double cand = dist_[u] + e.weight;
       if (dist_[e.to] == kUnset || cand > dist_[e.to] + kEps) {
         dist_[e.to] = cand;
-        pred_edge_[e.to] = adj_[k];
-        if (++relax_count_[e.to] > nodes_ || (e.to == 0 && cand > kEps)) {
+        pred_edge_[e.to] = ei;
+        int count = ++relax_count_[e.to];
+        bool suspicious = count >= 4 && (count & (count - 1)) == 0;
+        if (count > nodes_ || (e.to == 0 && cand > kEps) || (suspicious && predecessorsLoop(e.to))) {
           extractCycle(e.to);
           return false;
         }

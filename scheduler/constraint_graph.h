@@ -44,13 +44,12 @@ class ConstraintGraph {
     int owner;
   };
   bool run(std::vector<int>& queue);
-  void rebuildAdjacency();
+  bool predecessorsLoop(int node) const;
   void extractCycle(int node);
 
   int nodes_ = 0;
-  bool adjacency_start_dirty_ = true;
   std::vector<Edge> edges_;
-  std::vector<int> adj_start_, adj_;  // CSR of outgoing edges
+  std::vector<std::vector<int>> out_;  // outgoing edge indices per node, in insertion order
   std::vector<double> dist_;
   std::vector<int> pred_edge_, relax_count_;
   std::vector<uint8_t> in_queue_;
