@@ -75,6 +75,12 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
       doc_.load_buffer(text_.data(), text_.size(), options, pugi::encoding_utf8);
   if (!result) {
     size_t offset = result.offset < 0 ? 0 : static_cast<size_t>(result.offset);
+    // A mismatched end tag is reported at its name; point at its '<' as for any element.
+    offset = std::min(offset, text_.size());
+    if (result.status == pugi::status_end_element_mismatch) {
+      size_t lt = text_.rfind("</", offset);
+      if (lt != std::string::npos && offset - lt <= 2 + 256) offset = lt;
+    }
     out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(offset),
               std::string("malformed XML: ") + result.description());
     return false;

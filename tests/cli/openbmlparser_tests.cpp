@@ -276,7 +276,7 @@ TEST_CASE("openbmlparser: invalid input gives a diagnostic at its position and n
     const char* warning_id;
     int status;
   };
-  for (const Case& c : {Case{"testinvalidxml.xml", ":26:", "", 1}, Case{"testinvalidxml2.xml", ":23:9:", "bml1:speech1", 1},
+  for (const Case& c : {Case{"testinvalidxml.xml", ":26:1:", "", 1}, Case{"testinvalidxml2.xml", ":23:9:", "bml1:speech1", 1},
                         Case{"testspeech_unknownbehavior.xml", ":10:25:", "bml1:welkom", 1},
                         Case{"testspeech_unknownsync.xml", ":15:31:", "bml1:nod1", 1},
                         Case{"testnod_unknownattributes.xml", ":12:31:", "bml1:nod1", 0}}) {
