@@ -69,11 +69,18 @@ bool GazeJob::run() const {
   glm::quat acc_rot = identity;
   glm::vec3 acc_t(0.0f);
 
+  int prev_joint = -1;
+  glm::quat prev_rot = identity;
   for (const GazeJoint& g : chain) {
     const std::size_t j = static_cast<std::size_t>(g.joint);
     const int p = parents[j];
-    const glm::quat parent_rot = p < 0 ? identity : rotationOf(model[static_cast<std::size_t>(p)]);
+    // The parent is usually the previous chain joint: reuse its rotation.
+    const glm::quat parent_rot = p < 0 ? identity
+                                 : p == prev_joint ? prev_rot
+                                                   : rotationOf(model[static_cast<std::size_t>(p)]);
     const glm::quat joint_rot = rotationOf(model[j]);
+    prev_joint = g.joint;
+    prev_rot = joint_rot;
     const glm::vec3 pivot = acc_rot * glm::vec3(model[j][3]) + acc_t;
     glm::quat dq = identity;
     const float w = g.weight01 * weight01;

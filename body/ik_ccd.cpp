@@ -76,10 +76,13 @@ bool CcdJob::run() const {
       const glm::quat parent = k == 0 ? c.base_rotation : rot[k - 1];
       const glm::quat old_local = c.local_rotations[k];
       glm::quat local = applyModelRotation(parent, old_local, dq);
-      if (!c.limits.empty()) local = applyLimit(local, c.limits[k]);
+      glm::quat applied = dq;
+      if (!c.limits.empty()) {
+        local = applyLimit(local, c.limits[k]);
+        // The rotation actually applied (after the limit), to move the end effector.
+        applied = safeNormalize(parent * local * glm::conjugate(parent * old_local));
+      }
       c.local_rotations[k] = local;
-      // The rotation actually applied (after the limit), to move the end effector.
-      const glm::quat applied = safeNormalize(parent * local * glm::conjugate(parent * old_local));
       end = pos[k] + applied * to_end;
     }
     chainFk(c, rot, pos);
