@@ -1,6 +1,24 @@
 // The BML reader: blocks, dialect detection and the walk over a block's children
 // (bml-1.0.md §2, §9, §12; conformance/bml/EXPECTATIONS.md). Behaviours, speech and constraints
 // are read in bml_behaviors.cpp, bml_speech.cpp and bml_constraints.cpp.
+//
+// Decisions (codes are stable; bml_type None never becomes warningFeedback):
+// - Dialect rewrites: one warning per document per kind, bml_type None, code DIALECT_DRAFT1 /
+//   DIALECT_VIENNA / DIALECT_MINDMAKERS / DIALECT_SMARTBODY, or DIALECT_LOWERCASE_COMPOSITION and
+//   DIALECT_SSML_MARK; the peer suites' draft files therefore stay silent to BML clients.
+// - A block without id: PARSING_FAILURE error at `<bml`, block dropped, in the 1.0 namespace and
+//   for an empty no-namespace block (draft1/viennadraft bmlnoid.xml). A no-namespace block with
+//   content (the GALA 2006 lecture examples) gets "anima-<document_index+1>" ("-k" for the k-th
+//   block of an <act>) and a GENERATED_ID warning (None); behaviours without id in old dialects
+//   get "anima-<element>-<n>".
+// - Unknown un-namespaced attribute: warning UNKNOWN_ATTRIBUTE, bml_type CUSTOM_ATTRIBUTE_NOT_SUPPORTED;
+//   a sync attribute the type does not have: UNKNOWN_SYNC_POINT, same BML type, binding ignored.
+// - influence is stored upper-cased as written ("NECK"); the realizer maps NECK to HEAD.
+// - Missing pre-1.0 audio (`ref=`): AUDIO_NOT_FOUND warning, bml_type None (speech falls back to
+//   the text; the behaviour is still created, so it is not CANNOT_CREATE_BEHAVIOR).
+// - Greta duplicate ids: renamed id#2 with DUPLICATE_ID_RENAMED (None); elsewhere an error.
+// - A bare negative time is an error except in the mindmakers dialect (kept; the scheduler shifts).
+// - Something inside <required> dropped: the block fails with IMPOSSIBLE_TO_SCHEDULE at `<bml`.
 #include <string>
 
 #include "markup/detail/bml_context.h"
