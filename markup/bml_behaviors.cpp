@@ -367,7 +367,10 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
         continue;
       }
       if (beh.type == BehaviorType::Head && (name == "action" || name == "rotation")) {
-        if (name == "rotation" && !el.attribute("lexeme")) beh.lexeme = upper;
+        // Draft 1.0 also names the rotation by its axis: about X (pitch) is a nod, about Y
+        // (yaw) a shake, about Z (roll) a tilt.
+        if (name == "rotation" && !el.attribute("lexeme"))
+          beh.lexeme = upper == "X" ? "NOD" : upper == "Y" ? "SHAKE" : upper == "Z" ? "TILT" : upper;
         ctx.rewrite(Rewrite::HeadRotation, apos, "<head action=\"ROTATION\" rotation=X> read as <head lexeme=X>");
         continue;
       }
