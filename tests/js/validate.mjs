@@ -25,4 +25,5 @@ const messages = issues.messages.map((m) => ({
 console.log(JSON.stringify({
   errors: issues.numErrors, warnings: issues.numWarnings, infos: issues.numInfos, hints: issues.numHints, messages,
 }));
-process.exit(issues.numErrors > 0 ? 1 : 0);
+// exitCode, not exit(): exit() would cut off stdout when it is a pipe.
+process.exitCode = issues.numErrors > 0 ? 1 : 0;
