@@ -56,3 +56,6 @@ function(anima_fuzz_target name source seed_dir)
 endfunction()
 
 anima_fuzz_target(bml fuzz_bml.cpp bml anima_markup)
+anima_fuzz_target(fml fuzz_fml.cpp fml anima_markup)
+anima_fuzz_target(vhml fuzz_vhml.cpp vhml anima_markup)
+anima_fuzz_target(mpml fuzz_mpml.cpp mpml anima_markup)
