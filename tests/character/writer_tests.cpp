@@ -3,7 +3,9 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "character/character_command.h"
 #include "character/character_report.h"
@@ -205,6 +207,52 @@ TEST_CASE("vrm0HumanoidAndBlendShapesAreRead") {
   REQUIRE(c.expressions.size() == 1);
   CHECK(c.expressions[0].name == "aa");
   CHECK(c.expressions[0].binds[0].weight01 == doctest::Approx(0.5f));
+}
+
+}  // TEST_SUITE
+
+TEST_SUITE("character") {
+
+TEST_CASE("eightInfluencesRoundTripThroughJoints1AndWeights1") {
+  Character c = loadCharacterFromMemory(bytesOf(tinySkinnedGltf())).value();
+  Primitive& p = c.meshes[0].primitives[0];
+  p.influences = 8;
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    p.joints[v] = {0, 1, 0, 0, 0, 0, 1, 0};
+    p.weights[v] = {0.25f, 0.25f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f};
+  }
+  const auto glb = writeGlb(c);
+  REQUIRE(glb.ok());
+  const nlohmann::json j = glbJson(glb.value());
+  CHECK(j["meshes"][0]["primitives"][0]["attributes"].contains("JOINTS_1"));
+  CHECK(j["meshes"][0]["primitives"][0]["attributes"].contains("WEIGHTS_1"));
+  const auto back = loadCharacterFromMemory(glb.value());
+  REQUIRE(back.ok());
+  const Primitive& q = back.value().meshes[0].primitives[0];
+  CHECK(q.influences == 8);
+  CHECK(q.joints[1][6] == 1);
+  CHECK(q.weights[1][6] == doctest::Approx(0.5f));
+  CHECK(q.weights[1][0] == doctest::Approx(0.25f));
+}
+
+TEST_CASE("animaExecutableExitCodesFollowTheContract") {
+  const std::string cli = ANIMA_CLI;
+  const std::string empty = tempPath("cli_empty.glb");
+  writeBytes(empty, {});
+  const std::string err = tempPath("cli_err.txt");
+  auto status = [](const std::string& cmd) {
+    const int st = std::system(cmd.c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  CHECK(status(cli + " character --default --json > /dev/null") == 0);
+  CHECK(status(cli + " character '" + robotPath() + "' --json > /dev/null") == 0);
+  CHECK(status(cli + " character '" + empty + "' 2> '" + err + "'") == 1);
+  const auto text = readBytes(err);
+  CHECK(std::string(text.begin(), text.end()) == empty + ":1:1: error: empty file [GLTF_EMPTY_FILE]\n");
+  CHECK(status(cli + " character 2> /dev/null") == 2);
+  const std::string out = tempPath("cli_default.glb");
+  CHECK(status(cli + " character --default -o '" + out + "'") == 0);
+  CHECK(readBytes(out) == writeGlb(defaultCharacter()).value());
 }
 
 }  // TEST_SUITE
