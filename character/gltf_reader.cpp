@@ -352,7 +352,9 @@ Status buildMeshes(const tinygltf::Model& model, Character& c) {
       }
       mesh.primitives.push_back(std::move(prim));
     }
-    const tinygltf::Value& names = src.extras.Get("targetNames");
+    static const tinygltf::Value kNull;
+    const tinygltf::Value& names =
+        src.extras.IsObject() && src.extras.Has("targetNames") ? src.extras.Get("targetNames") : kNull;
     for (size_t t = 0; t < targets; ++t) {
       std::string name;
       if (names.IsArray() && t < names.ArrayLen() && names.Get(static_cast<int>(t)).IsString()) {

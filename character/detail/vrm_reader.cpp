@@ -8,6 +8,12 @@
 namespace anima::character::detail {
 namespace {
 
+// Value::Get asserts on the wrong type in debug builds: every lookup of untrusted JSON goes here.
+const tinygltf::Value& member(const tinygltf::Value& obj, const char* key) {
+  static const tinygltf::Value kNull;
+  return obj.IsObject() && obj.Has(key) ? obj.Get(key) : kNull;
+}
+
 int intOf(const tinygltf::Value& obj, const char* key, int fallback) {
   if (!obj.IsObject() || !obj.Has(key)) return fallback;
   const tinygltf::Value& v = obj.Get(key);
@@ -72,7 +78,7 @@ void readVrm1Expressions(const tinygltf::Value& group, Character& c) {
 bool readVrm1(const tinygltf::Value& ext, Character& c) {
   if (!ext.IsObject()) return false;
   if (ext.Has("humanoid") && ext.Get("humanoid").IsObject()) {
-    const tinygltf::Value& bones = ext.Get("humanoid").Get("humanBones");
+    const tinygltf::Value& bones = member(member(ext, "humanoid"), "humanBones");
     if (bones.IsObject()) {
       for (const std::string& name : bones.Keys()) {
         const auto bone = humanBoneFromName(name);
@@ -118,7 +124,7 @@ std::string vrm0PresetTo1(const std::string& preset) {
 bool readVrm0(const tinygltf::Value& ext, Character& c) {
   if (!ext.IsObject()) return false;
   if (ext.Has("humanoid") && ext.Get("humanoid").IsObject()) {
-    const tinygltf::Value& bones = ext.Get("humanoid").Get("humanBones");
+    const tinygltf::Value& bones = member(member(ext, "humanoid"), "humanBones");
     if (bones.IsArray()) {
       for (size_t i = 0; i < bones.ArrayLen(); ++i) {
         const tinygltf::Value& b = bones.Get(static_cast<int>(i));
@@ -129,7 +135,7 @@ bool readVrm0(const tinygltf::Value& ext, Character& c) {
     }
   }
   if (ext.Has("blendShapeMaster") && ext.Get("blendShapeMaster").IsObject()) {
-    const tinygltf::Value& groups = ext.Get("blendShapeMaster").Get("blendShapeGroups");
+    const tinygltf::Value& groups = member(member(ext, "blendShapeMaster"), "blendShapeGroups");
     if (groups.IsArray()) {
       for (size_t i = 0; i < groups.ArrayLen(); ++i) {
         const tinygltf::Value& g = groups.Get(static_cast<int>(i));
@@ -138,7 +144,7 @@ bool readVrm0(const tinygltf::Value& ext, Character& c) {
         if (e.name.empty()) e.name = stringOf(g, "name");
         if (e.name.empty()) continue;
         e.is_binary = boolOf(g, "isBinary");
-        const tinygltf::Value& binds = g.Get("binds");
+        const tinygltf::Value& binds = member(g, "binds");
         if (binds.IsArray()) {
           for (size_t k = 0; k < binds.ArrayLen(); ++k) {
             const tinygltf::Value& b = binds.Get(static_cast<int>(k));

@@ -234,3 +234,33 @@ TEST_CASE("missingFileIsDiagnosed") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("character") {
+
+TEST_CASE("vrmExtensionsAndExtrasOfTheWrongShapeAreIgnoredNotFatal") {
+  const char* const bad_shapes[] = {
+      "5", "\"x\"", "[1, 2]",
+      R"({"humanoid": 3, "expressions": "x"})",
+      R"({"humanoid": {"humanBones": "x"}, "expressions": {"preset": [1, 2], "custom": 4}})",
+      R"({"humanoid": {"humanBones": {"hips": 7, "spine": {"node": "x"}, "head": {"node": 1e300}}},
+          "expressions": {"preset": {"happy": {"morphTargetBinds": [1, {"node": 2, "index": 99}]}}}})",
+  };
+  for (const char* text : bad_shapes) {
+    const nlohmann::json ext = nlohmann::json::parse(text);
+    for (const char* name : {"VRMC_vrm", "VRM"}) {
+      auto j = tinySkinnedGltf();
+      j["extensions"][name] = ext;
+      j["meshes"][0]["extras"] = "not an object";
+      if (std::string(name) == "VRM" && ext.is_object()) {
+        j["extensions"][name]["blendShapeMaster"] =
+            nlohmann::json::parse(R"({"blendShapeGroups": [1, {"binds": 3}, {"name": "x", "binds": [2]}]})");
+      }
+      CAPTURE(j["extensions"].dump());
+      const auto r = loadCharacterFromMemory(bytesOf(j));
+      REQUIRE(r.ok());
+      CHECK(r.value().meshes[0].target_names[0] == "target0");
+    }
+  }
+}
+
+}  // TEST_SUITE
