@@ -250,7 +250,7 @@ TEST_CASE("realizertester: testAppendReplace, and block ids reused after their b
   }
 }
 
-TEST_CASE("realizertester: testReplace ends bml1 at 0.7 before bml3 starts; the speech never starts") {
+TEST_CASE("realizertester: testReplace ends bml1 at 0.7 before bml3 starts, the speech never starts") {
   for (const char* d : {"bml-1", "draft1"}) {
     CAPTURE(d);
     Run r("perform replace/testlongspeechandnod.xml replace/replace.xml@0.7", dir(d));
