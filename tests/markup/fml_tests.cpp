@@ -315,3 +315,117 @@ TEST_CASE("fml vocabulary lists every element the reader understands") {
 }
 
 }  // TEST_SUITE
+
+// ---- through `anima schedule` (the real scheduler and speech model) ----
+
+TEST_SUITE("markup") {
+
+TEST_CASE("fml cli 01_minimal_talk: speech from 0, block end = speech end, exit 0") {
+  CliRun r = schedule("fml/01_minimal_talk.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* s = planned(block, 6, "speech");
+  REQUIRE(s);
+  CHECK((*s)["text"] == "Hello, my name is Ken.");
+  CHECK(syncAt(*s, "start") == doctest::Approx(0.0).epsilon(0.001));
+  CHECK(block["end"].get<double>() == doctest::Approx(syncAt(*s, "end")));
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+TEST_CASE("fml cli 03_seq_default_container: the table's times") {
+  CliRun r = schedule("fml/03_seq_default_container.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  struct Row { int line; const char* type; double start, end; } rows[] = {
+      {7, "headDirectionShift", 0.0, 0.5}, {10, "faceLexeme", 0.5, 1.3},
+      {11, "faceLexeme", 1.5, 2.3}, {13, "headDirectionShift", 0.6, 1.7}};
+  for (const auto& row : rows) {
+    const auto* b = planned(block, row.line, row.type);
+    REQUIRE_MESSAGE(b, row.line);
+    CHECK(syncAt(*b, "start") == doctest::Approx(row.start));
+    CHECK(syncAt(*b, "end") == doctest::Approx(row.end));
+  }
+  CHECK(block["end"].get<double>() == doctest::Approx(2.3));
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+TEST_CASE("fml cli 05_excl_repeat_until_event: two moves, one warning at 15:45, end 1.0") {
+  CliRun r = schedule("fml/05_excl_repeat_until_event.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  CHECK(block["behaviors"].size() == 2);
+  CHECK(block["end"].get<double>() == doctest::Approx(1.0));
+  CHECK(planDiagnostics(r.plan) == std::vector<std::string>{"15:45:warning"});
+}
+
+TEST_CASE("fml cli 05 with --event kbd=F7_up@0: the F7 turn after the par") {
+  CliRun r = schedule("--event kbd=F7_up@0 fml/05_excl_repeat_until_event.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto* turn = planned(r.plan["blocks"][0], 17, "headDirectionShift");
+  REQUIRE(turn);
+  CHECK(syncAt(*turn, "start") == doctest::Approx(1.0));
+  CHECK(syncAt(*turn, "end") == doctest::Approx(2.5));
+}
+
+TEST_CASE("fml cli 07_template_behavior: the welcome starts at max(d(Hi!), 1.2)") {
+  CliRun r = schedule("fml/07_template_behavior.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* hi = planned(block, 8, "speech");
+  const auto* joy = planned(block, 9, "faceLexeme");
+  const auto* pitch = planned(block, 10, "headDirectionShift");
+  const auto* welcome = planned(block, 17, "speech");
+  REQUIRE((hi && joy && pitch && welcome));
+  CHECK(syncAt(*joy, "end") == doctest::Approx(1.2));
+  CHECK(syncAt(*pitch, "end") == doctest::Approx(0.4));
+  CHECK(syncAt(*welcome, "start") == doctest::Approx(std::max(syncAt(*hi, "end"), 1.2)));
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+TEST_CASE("fml cli 09_multiple_acts: the second act starts at d1") {
+  CliRun r = schedule("fml/09_multiple_acts.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* first = planned(block, 6, "speech");
+  const auto* second = planned(block, 10, "speech");
+  const auto* joy = planned(block, 11, "faceLexeme");
+  REQUIRE((first && second && joy));
+  double d1 = syncAt(*first, "end");
+  CHECK(syncAt(*second, "start") == doctest::Approx(d1));
+  CHECK(syncAt(*joy, "start") == doctest::Approx(d1));
+  CHECK(syncAt(*joy, "end") == doctest::Approx(d1 + 2.0));
+  CHECK(block["end"].get<double>() == doctest::Approx(std::max(syncAt(*second, "end"), d1 + 2.0)));
+}
+
+TEST_CASE("fml cli 11_invalid_cases: five warnings, no behaviour, empty block, exit 0") {
+  CliRun r = schedule("fml/11_invalid_cases.fml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  CHECK(block["behaviors"].empty());
+  CHECK(block["end"].get<double>() == doctest::Approx(0.0));
+  CHECK(planDiagnostics(r.plan) ==
+        std::vector<std::string>{"8:24:warning", "8:49:warning", "9:13:warning", "10:13:warning", "11:9:warning"});
+}
+
+TEST_CASE("fml cli seed example with kbd=F2_up: yaw 15 and joy over 0-2 s, then the -40 turn 2-4 s") {
+  std::string file = "'" + std::string(ANIMA_SOURCE_DIR) + "/examples/seed_fml.fml'";
+  CliRun r = schedule("--event kbd=F2_up@0 " + file);
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& bs = r.plan["blocks"][0]["behaviors"];
+  REQUIRE(bs.size() == 3);
+  CHECK(syncAt(bs[0], "end") == doctest::Approx(2.0));
+  CHECK(syncAt(bs[1], "end") == doctest::Approx(2.0));
+  CHECK(bs[2]["line"] == 15);  // the F2_up hdmv (-40)
+  CHECK(syncAt(bs[2], "start") == doctest::Approx(2.0));
+  CHECK(syncAt(bs[2], "end") == doctest::Approx(4.0));
+}
+
+}  // TEST_SUITE

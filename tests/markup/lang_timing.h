@@ -7,8 +7,12 @@
 // end. The real solver (scheduler/) is checked through `anima schedule`.
 
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -143,6 +147,55 @@ inline std::string dump(const Diagnostics& d) {
   std::string s;
   for (const auto& x : d.items()) s += formatDiagnostic(x) + "\n";
   return s;
+}
+
+}  // namespace anima::markup::testing
+
+// ---- through the CLI (`anima schedule`), with the real scheduler ----
+namespace anima::markup::testing {
+
+struct CliRun {
+  int status = -1;
+  nlohmann::json plan;  // stdout parsed, or null
+};
+
+// Runs `anima schedule ARGS` (ARGS already quoted as needed), in the conformance folder.
+inline CliRun schedule(const std::string& args) {
+  std::string cmd = "cd '" + std::string(ANIMA_TEST_DATA) + "/conformance' && '" + ANIMA_CLI +
+                    "' schedule " + args + " 2>/dev/null";
+  CliRun run;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  int rc = pclose(p);
+  run.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  run.plan = nlohmann::json::parse(out, nullptr, false);
+  if (run.plan.is_discarded()) run.plan = nullptr;
+  return run;
+}
+
+// The behaviour of a plan's block produced by source line `line` (nth of that type).
+inline const nlohmann::json* planned(const nlohmann::json& block, int line, std::string_view type, int nth = 0) {
+  for (const auto& b : block["behaviors"])
+    if (b["line"] == line && b["type"] == type && nth-- == 0) return &b;
+  return nullptr;
+}
+
+inline double syncAt(const nlohmann::json& behavior, const char* sync) {
+  REQUIRE_MESSAGE(behavior["sync"].contains(sync), behavior.dump());
+  return behavior["sync"][sync].get<double>();
+}
+
+// Diagnostics of a plan as "line:col:severity:code" strings, in order.
+inline std::vector<std::string> planDiagnostics(const nlohmann::json& plan) {
+  std::vector<std::string> out;
+  for (const auto& d : plan["diagnostics"])
+    out.push_back(std::to_string(d["line"].get<int>()) + ":" + std::to_string(d["column"].get<int>()) + ":" +
+                  d["severity"].get<std::string>());
+  return out;
 }
 
 }  // namespace anima::markup::testing

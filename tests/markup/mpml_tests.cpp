@@ -249,3 +249,82 @@ TEST_CASE("mpml vocabulary lists every MPML3D method and the main elements") {
 }
 
 }  // TEST_SUITE
+
+// ---- through `anima schedule` (the real scheduler and speech model) ----
+
+TEST_SUITE("markup") {
+
+TEST_CASE("mpml cli 01: ken speaks from 0") {
+  CliRun r = schedule("mpml/01_hello_task.mpml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto* s = planned(r.plan["blocks"][0], 14, "speech");
+  REQUIRE(s);
+  CHECK((*s)["character"] == "ken");
+  CHECK(syncAt(*s, "start") == doctest::Approx(0.0));
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+// may_fail until the scheduler lexicon offers the gesture HELLO (EXPECTATIONS: "the lexicon must offer ...");
+// without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
+TEST_CASE("mpml cli 03: the second speech follows the first; the gesture at 0" * doctest::may_fail()) {
+  CliRun r = schedule("mpml/03_nested_containers_strings.mpml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* s1 = planned(block, 10, "speech");
+  const auto* s2 = planned(block, 11, "speech");
+  const auto* g = planned(block, 13, "gesture");
+  REQUIRE((s1 && s2 && g));
+  CHECK((*s2)["text"] == "She said \"hi\" & left.");
+  CHECK(syncAt(*s2, "start") == doctest::Approx(syncAt(*s1, "end")));
+  CHECK(syncAt(*g, "start") == doctest::Approx(0.0));
+  CHECK(block["end"].get<double>() == doctest::Approx(std::max(syncAt(*s2, "end"), syncAt(*g, "end"))));
+}
+
+TEST_CASE("mpml cli 05: one speech at 0, five diagnostics, exit 1") {
+  CliRun r = schedule("mpml/05_bad_calls.mpml");
+  CHECK(r.status == 1);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  REQUIRE(block["behaviors"].size() == 1);
+  CHECK(syncAt(block["behaviors"][0], "start") == doctest::Approx(0.0));
+  CHECK(planDiagnostics(r.plan) ==
+        std::vector<std::string>{"9:9:warning", "10:9:error", "11:9:warning", "12:9:warning", "13:9:warning"});
+}
+
+TEST_CASE("mpml cli 07: faceShift and speech at 0, five warnings, exit 0") {
+  CliRun r = schedule("mpml/07_emotion_think_consult.mpml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* shift = planned(block, 11, "faceShift");
+  const auto* s = planned(block, 12, "speech");
+  REQUIRE((shift && s));
+  CHECK((*shift)["amount"].get<double>() == doctest::Approx(0.6));
+  CHECK(syncAt(*shift, "start") == doctest::Approx(0.0));
+  CHECK(syncAt(*s, "start") == doctest::Approx(0.0));
+  CHECK(planDiagnostics(r.plan) ==
+        std::vector<std::string>{"12:38:warning", "13:9:warning", "14:9:warning", "18:9:warning", "19:9:warning"});
+}
+
+// may_fail until the scheduler lexicon offers the gesture BEAT_SINGLE (EXPECTATIONS: "the lexicon must offer ...");
+// without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
+TEST_CASE("mpml cli seed example: head turn, then yuuki's speech, then ken's beat" * doctest::may_fail()) {
+  CliRun r = schedule("'" + std::string(ANIMA_SOURCE_DIR) + "/examples/seed_mpml.mpml'");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& bs = r.plan["blocks"][0]["behaviors"];
+  REQUIRE(bs.size() == 3);
+  CHECK(bs[0]["character"] == "ken");
+  CHECK(syncAt(bs[0], "ready") == doctest::Approx(0.2));
+  CHECK(syncAt(bs[0], "relax") == doctest::Approx(0.5));
+  CHECK(syncAt(bs[0], "end") == doctest::Approx(0.7));
+  CHECK(bs[1]["character"] == "yuuki");
+  CHECK(syncAt(bs[1], "start") == doctest::Approx(0.7));
+  CHECK(syncAt(bs[2], "start") == doctest::Approx(syncAt(bs[1], "end")));
+  CHECK(syncAt(bs[2], "strokeStart") == doctest::Approx(syncAt(bs[2], "start") + 0.2));
+  CHECK(syncAt(bs[2], "strokeEnd") == doctest::Approx(syncAt(bs[2], "strokeStart") + 0.6));
+}
+
+}  // TEST_SUITE

@@ -320,3 +320,114 @@ TEST_CASE("vhml nested emotions resume the outer one after the inner span") {
 }
 
 }  // TEST_SUITE
+
+// ---- through `anima schedule` (the real scheduler and speech model) ----
+
+TEST_SUITE("markup") {
+
+TEST_CASE("vhml cli 01: SAD to [but] == HAPPY start, HAPPY to the end") {
+  CliRun r = schedule("vhml/01_person_disposition_nested_emotion.vhml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* a = planned(block, 5, "speech");
+  const auto* sad = planned(block, 5, "faceLexeme");
+  const auto* happy = planned(block, 7, "faceLexeme");
+  REQUIRE((a && sad && happy));
+  CHECK(syncAt(*sad, "start") == doctest::Approx(0.0));
+  CHECK(syncAt(*sad, "end") == doctest::Approx(syncAt(*happy, "start")));
+  CHECK(syncAt(*sad, "end") > 0.0);
+  CHECK(syncAt(*happy, "end") == doctest::Approx(syncAt(*a, "end")));
+  CHECK((*a)["sync"].size() == 3);
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+TEST_CASE("vhml cli 03: B starts 0.8 s after A; blinks back to back; tilt with the first blink") {
+  CliRun r = schedule("vhml/03_faml_look_wait.vhml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* a = planned(block, 5, "speech", 0);
+  const auto* b = planned(block, 5, "speech", 1);
+  const auto* up = planned(block, 7, "gaze", 0);
+  const auto* down = planned(block, 7, "gaze", 1);
+  const auto* brows = planned(block, 8, "faceLexeme");
+  const auto* blink1 = planned(block, 9, "faceFacs", 0);
+  const auto* blink2 = planned(block, 9, "faceFacs", 1);
+  const auto* tilt = planned(block, 10, "head");
+  REQUIRE((a && b && up && down && brows && blink1 && blink2 && tilt));
+  CHECK(syncAt(*up, "start") == doctest::Approx(syncAt(*a, "end")));
+  CHECK(syncAt(*b, "start") == doctest::Approx(syncAt(*a, "end") + 0.8));
+  CHECK(syncAt(*down, "start") == doctest::Approx(syncAt(*b, "start")));
+  CHECK(syncAt(*up, "end") <= syncAt(*down, "start") + 1e-6);
+  CHECK(syncAt(*brows, "end") == doctest::Approx(syncAt(*brows, "start") + 1.0));
+  CHECK(syncAt(*blink2, "start") == doctest::Approx(syncAt(*blink1, "end")));
+  CHECK(syncAt(*tilt, "start") == doctest::Approx(syncAt(*blink1, "start")));
+  CHECK(syncAt(*tilt, "end") == doctest::Approx(syncAt(*tilt, "start") + 0.6));
+  CHECK(syncAt(*blink1, "start") > syncAt(*b, "start"));
+}
+
+// may_fail until the scheduler lexicon offers the gesture SIGH (EXPECTATIONS: "the lexicon must offer ...");
+// without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
+TEST_CASE("vhml cli 05: gestures at their words, head and gesture channels cut" * doctest::may_fail()) {
+  CliRun r = schedule("vhml/05_gml_gestures.vhml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* nod = planned(block, 6, "head");
+  const auto* shake = planned(block, 7, "head");
+  const auto* conc = planned(block, 8, "faceLexeme");
+  const auto* smile = planned(block, 9, "faceLexeme");
+  const auto* shrug = planned(block, 10, "gesture");
+  const auto* sigh = planned(block, 11, "gesture");
+  REQUIRE((nod && shake && conc && smile && shrug && sigh));
+  CHECK(syncAt(*nod, "start") == doctest::Approx(0.0));
+  CHECK(syncAt(*nod, "end") <= syncAt(*shake, "start") + 1e-6);
+  CHECK(syncAt(*conc, "end") == doctest::Approx(syncAt(*conc, "start") + 1.5));
+  CHECK(syncAt(*smile, "end") == doctest::Approx(syncAt(*smile, "start") + 2.0));
+  CHECK(syncAt(*shrug, "end") <= syncAt(*sigh, "start") + 1e-6);
+  CHECK(syncAt(*shake, "start") < syncAt(*conc, "start"));
+  CHECK(syncAt(*smile, "start") < syncAt(*shrug, "start"));
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+TEST_CASE("vhml cli 07: p1end between start and end; one warning at 8:39") {
+  CliRun r = schedule("vhml/07_mark_embed_paragraph.vhml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto* a = planned(r.plan["blocks"][0], 4, "speech");
+  REQUIRE(a);
+  CHECK(syncAt(*a, "start") < syncAt(*a, "p1end"));
+  CHECK(syncAt(*a, "p1end") < syncAt(*a, "end"));
+  CHECK(planDiagnostics(r.plan) == std::vector<std::string>{"8:39:warning"});
+}
+
+TEST_CASE("vhml cli 09: B at A:end + 0.5") {
+  CliRun r = schedule("vhml/09_sml_sable_like.vhml");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto* a = planned(r.plan["blocks"][0], 4, "speech", 0);
+  const auto* b = planned(r.plan["blocks"][0], 4, "speech", 1);
+  REQUIRE((a && b));
+  CHECK(syncAt(*b, "start") == doctest::Approx(syncAt(*a, "end") + 0.5));
+  CHECK(r.plan["diagnostics"].empty());
+}
+
+TEST_CASE("vhml cli seed example: angry over the first words, short pause, surprise to the end") {
+  CliRun r = schedule("'" + std::string(ANIMA_SOURCE_DIR) + "/examples/seed_vhml.vhml'");
+  CHECK(r.status == 0);
+  REQUIRE(!r.plan.is_null());
+  const auto& block = r.plan["blocks"][0];
+  const auto* a = planned(block, 6, "speech", 0);
+  const auto* b = planned(block, 6, "speech", 1);
+  const auto* angry = planned(block, 6, "faceLexeme");
+  const auto* surprised = planned(block, 8, "faceLexeme");
+  REQUIRE((a && b && angry && surprised));
+  CHECK(syncAt(*b, "start") == doctest::Approx(syncAt(*a, "end") + 0.25));
+  CHECK(syncAt(*angry, "end") == doctest::Approx(syncAt(*a, "end")));
+  CHECK(syncAt(*surprised, "start") == doctest::Approx(syncAt(*b, "start")));
+  CHECK(syncAt(*surprised, "end") == doctest::Approx(syncAt(*b, "end")));
+  CHECK((*surprised)["amount"].get<double>() == doctest::Approx(0.5));
+}
+
+}  // TEST_SUITE
