@@ -11,8 +11,13 @@ packages=(
   clang lld libclang-rt-dev
   libpugixml-dev libglm-dev libtinygltf-dev libopenal-dev doctest-dev
   libbenchmark-dev libcli11-dev nlohmann-json3-dev
-  libxml2-utils nodejs npm
+  libxml2-utils
 )
+# Node.js and npm only when absent: a machine may already have them from elsewhere (NodeSource
+# ships npm inside its nodejs package, which conflicts with Debian's npm package).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
