@@ -55,7 +55,7 @@ function(anima_fuzz_target name source seed_dir)
   endif()
 endfunction()
 
-anima_fuzz_target(bml fuzz_bml.cpp bml anima_markup)
+anima_fuzz_target(bml fuzz_bml.cpp bml anima_realizer anima_scheduler anima_markup)
 anima_fuzz_target(fml fuzz_fml.cpp fml anima_markup)
 anima_fuzz_target(vhml fuzz_vhml.cpp vhml anima_markup)
 anima_fuzz_target(mpml fuzz_mpml.cpp mpml anima_markup)

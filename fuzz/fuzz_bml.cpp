@@ -1,20 +1,20 @@
-// libFuzzer target: any bytes through the BML reader (markup/reader.h). Must never crash, hang
-// or grow without bound, whatever the input (DESIGN.md, Hostile input).
+// libFuzzer target: any bytes through the reader and the scheduler (a realizer session on the
+// virtual clock: read, plan, compose, feedback). Must never crash, hang or grow without bound,
+// whatever the input (DESIGN.md, Hostile input). The reader dispatches on the root element, so
+// mutated inputs also reach the FML, VHML and MPML readers.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
-#include "markup/reader.h"
+#include "realizer/session.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  anima::markup::ReadOptions options;
-  options.file = "fuzz.bml";
-  anima::markup::Diagnostics diagnostics;
-  anima::markup::Document doc = anima::markup::readDocument(bytes, options, diagnostics);
-  // Scheduler stage goes here once it joins the target (link anima_scheduler in
-  // fuzz/CMakeLists.txt): schedule `doc` and discard the plan.
-  (void)doc;
-  for (const auto& d : diagnostics.items()) (void)anima::markup::formatDiagnostic(d);
+  anima::realizer::Session session;
+  session.submit(bytes, "fuzz.bml", ".", 0.0);
+  session.submit(bytes, "fuzz.bml", ".", 0.5);  // composition against the first copy
+  auto feedback = session.feedback();
+  for (const auto& issue : session.issues()) (void)anima::markup::formatDiagnostic(issue.diagnostic);
+  (void)feedback;
   return 0;
 }
