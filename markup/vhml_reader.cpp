@@ -7,16 +7,15 @@
 // tags become behaviours anchored to speech markers at their word position, so their timing
 // follows the speech. Positions are Anchors (part, word index, offset) while reading and are
 // resolved to SyncRefs once every part's words are known: word 0 is the part's start, the word
-// count its end, anything between a generated marker "w<index>"; an empty part resolves to
-// where it starts.
+// count its end, anything between a generated marker "w<index>" (vhml_resolve.cpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <string>
 
 #include "markup/detail/fml_timebase.h"
 #include "markup/detail/readers.h"
+#include "markup/detail/vhml_parts.h"
 #include "markup/detail/vhml_tables.h"
 
 namespace anima::markup::detail {
@@ -24,39 +23,6 @@ namespace {
 
 constexpr size_t kMaxBehaviors = 20000;
 constexpr long kMaxRepeat = 100;
-constexpr double kNoTime = -1.0;
-
-struct Anchor {
-  int part = -1;  // -1: the block start
-  uint32_t word = 0;
-  double offset_s = 0.0;
-  std::string mark;  // a user marker at that word that names the point
-};
-
-struct Part {
-  Anchor start;
-  std::string text;
-  uint32_t count = 0;
-  std::vector<SpeechMarker> marks;
-  std::vector<ProsodySpan> prosody;
-  std::set<uint32_t> generated;
-  SourcePos pos;
-  std::string character;
-  std::vector<Param> voice;
-  std::string id;
-};
-
-struct Pending {
-  Behavior b;
-  Anchor start;
-  std::string start_after;  // bind start to this behaviour's end instead (back to back)
-  bool has_end = false;
-  Anchor end;
-  double duration_s = kNoTime;
-  bool has_cap = false;
-  Anchor cap;  // end <= cap
-};
-
 struct Speaker {
   std::string character;
   SourcePos pos;
@@ -75,11 +41,6 @@ struct Segment {
   bool open = false;
   Frame frame;
   size_t start_word = 0;  // global word index where it began
-};
-
-struct Slot {
-  bool is_part = false;
-  int index = -1;  // -1: reserved and never filled
 };
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -105,10 +66,11 @@ class VhmlReader {
     block_.id = "vhml" + std::to_string(opt_.document_index + 1);
     block_.id_generated = true;
     block_.pos = src_.pos(src_.root());
-    parts_.emplace_back();
+    v_.parts.emplace_back();
     walk(src_.root());
     closeSegment();
-    finish();
+    for (const auto& m : buildVhmlBlock(v_, block_))
+      warn(BmlWarning::None, "MARK_OUTSIDE_SPEECH", m.pos, "<mark name=\"" + m.id + "\"> is not inside any speech; ignored");
     doc_.blocks.push_back(std::move(block_));
   }
 
@@ -163,7 +125,7 @@ class VhmlReader {
   }
 
   // ---- positions ----
-  Anchor here() const { return {cur_, parts_[static_cast<size_t>(cur_)].count, 0.0, {}}; }
+  Anchor here() const { return {cur_, v_.parts[static_cast<size_t>(cur_)].count, 0.0, {}}; }
   Anchor wordAnchor(size_t global) const { return {word_part_[global].first, word_part_[global].second, 0.0, {}}; }
   Anchor lastWordEnd() const {
     auto [p, w] = word_part_.back();
@@ -175,12 +137,12 @@ class VhmlReader {
     p.start = std::move(next_start);
     p.character = speaker_.character;
     p.voice = speaker_.voice;
-    parts_.push_back(std::move(p));
-    cur_ = static_cast<int>(parts_.size()) - 1;
+    v_.parts.push_back(std::move(p));
+    cur_ = static_cast<int>(v_.parts.size()) - 1;
   }
 
   Anchor addMark(pugi::xml_node el, std::string name) {
-    Part& part = parts_[static_cast<size_t>(cur_)];
+    Part& part = v_.parts[static_cast<size_t>(cur_)];
     Anchor a = here();
     for (const auto& m : part.marks)
       if (m.id == name) {
@@ -210,10 +172,10 @@ class VhmlReader {
   }
 
   void addWord(std::string_view word, pugi::xml_node text_node) {
-    Part& part = parts_[static_cast<size_t>(cur_)];
+    Part& part = v_.parts[static_cast<size_t>(cur_)];
     if (part.count == 0) {
       part.pos = speaker_.in_person ? speaker_.pos : topLevelPos(text_node);
-      slots_.push_back({true, cur_});
+      v_.slots.push_back({true, cur_});
     } else {
       part.text += ' ';
     }
@@ -236,7 +198,7 @@ class VhmlReader {
       size_t e = g;
       while (e < word_part_.size() && word_part_[e].first == p) ++e;
       ProsodySpan span{first, word_part_[e - 1].second + 1, kind, value, scale};
-      parts_[static_cast<size_t>(p)].prosody.push_back(std::move(span));
+      v_.parts[static_cast<size_t>(p)].prosody.push_back(std::move(span));
       g = e;
     }
   }
@@ -342,8 +304,8 @@ class VhmlReader {
     for (const char* attr : {"gender", "age", "category", "variant", "xml:lang"})
       if (pugi::xml_attribute a = el.attribute(attr))
         speaker_.voice.push_back({attr[0] == 'x' ? "lang" : attr, a.value(), 0.0, false});
-    parts_[static_cast<size_t>(cur_)].character = speaker_.character;
-    parts_[static_cast<size_t>(cur_)].voice = speaker_.voice;
+    v_.parts[static_cast<size_t>(cur_)].character = speaker_.character;
+    v_.parts[static_cast<size_t>(cur_)].voice = speaker_.voice;
     speaker_.disposition = toUpper(normaliseSpace(el.attribute("disposition").value()));
     if (!speaker_.disposition.empty()) {
       stack_.push_back({speaker_.disposition, 0.5, at(el)});
@@ -524,12 +486,12 @@ class VhmlReader {
       prev = emit(std::move(copy), last);
       if (prev.empty()) break;
     }
-    if (open_mouth && !prev.empty()) open_mouth_ = pending_.size() - 1;
+    if (open_mouth && !prev.empty()) open_mouth_ = v_.pending.size() - 1;
   }
 
   void jawClose() {
     if (open_mouth_ == kNone) return;
-    Pending& p = pending_[open_mouth_];
+    Pending& p = v_.pending[open_mouth_];
     if (p.duration_s < 0 && !p.has_end) {
       p.has_end = true;
       p.end = here();
@@ -543,111 +505,22 @@ class VhmlReader {
   // Adds a behaviour; returns its id ("" when the limit is reached). `last` is the channel's
   // previous behaviour, which must end no later than this one starts.
   std::string emit(Pending p, std::string* last) {
-    if (pending_.size() >= kMaxBehaviors) {
+    if (v_.pending.size() >= kMaxBehaviors) {
       if (!limit_warned_)
         warn(BmlWarning::None, "LIMIT_EXCEEDED", block_.pos,
              "more than " + std::to_string(kMaxBehaviors) + " behaviours; the rest is dropped");
       limit_warned_ = true;
       return {};
     }
-    p.b.id = "b" + std::to_string(pending_.size() + 1);
+    p.b.id = "b" + std::to_string(v_.pending.size() + 1);
     p.b.character = speaker_.character;
     if (last) {
-      if (!last->empty()) channel_pairs_.emplace_back(*last, p.b.id);
+      if (!last->empty()) v_.channel_pairs.emplace_back(*last, p.b.id);
       *last = p.b.id;
     }
-    slots_.push_back({false, static_cast<int>(pending_.size())});
-    pending_.push_back(std::move(p));
-    return pending_.back().b.id;
-  }
-
-  // ---- resolution ----
-  SyncRef resolve(Anchor a) {
-    double offset = 0.0;
-    for (size_t guard = 0; guard <= parts_.size(); ++guard) {
-      offset += a.offset_s;
-      if (a.part < 0) return blockStartRef(offset);
-      Part& p = parts_[static_cast<size_t>(a.part)];
-      if (p.count > 0) {
-        if (!a.mark.empty()) return pointRef(p.id, a.mark, offset);
-        if (a.word == 0) return pointRef(p.id, "start", offset);
-        if (a.word >= p.count) return pointRef(p.id, "end", offset);
-        p.generated.insert(a.word);
-        return pointRef(p.id, "w" + std::to_string(a.word), offset);
-      }
-      a = p.start;
-    }
-    return blockStartRef(offset);
-  }
-
-  void finish() {
-    int speech = 0;
-    for (auto& p : parts_)
-      if (p.count > 0) p.id = "s" + std::to_string(++speech);
-    std::vector<Behavior> speeches(parts_.size());
-    for (size_t i = 0; i < parts_.size(); ++i) {
-      Part& p = parts_[i];
-      if (p.count == 0) {
-        for (const auto& m : p.marks)
-          warn(BmlWarning::None, "MARK_OUTSIDE_SPEECH", m.pos, "<mark name=\"" + m.id + "\"> is not inside any speech; ignored");
-        continue;
-      }
-      Behavior& s = speeches[i];
-      s.id = p.id;
-      s.type = BehaviorType::Speech;
-      s.pos = p.pos;
-      s.character = p.character;
-      s.text = p.text;
-      s.params = p.voice;
-      s.prosody = p.prosody;
-      bindTo(s, "start", resolve(p.start));
-    }
-    std::vector<Behavior> others;
-    for (auto& pend : pending_) {
-      Behavior& b = pend.b;
-      if (!pend.start_after.empty()) bindTo(b, "start", pointRef(pend.start_after, "end"));
-      else bindTo(b, "start", resolve(pend.start));
-      if (pend.has_end) bindTo(b, "end", resolve(pend.end));
-      else if (pend.duration_s >= 0) bindOwn(b, "end", "start", pend.duration_s);
-      if (pend.has_cap) {
-        Constraint c;
-        c.kind = ConstraintKind::Before;
-        c.has_ref = true;
-        c.ref = resolve(pend.cap);
-        c.terms.push_back(pointRef(b.id, "end"));
-        c.pos = b.pos;
-        block_.constraints.push_back(std::move(c));
-      }
-    }
-    for (const auto& [prev, next] : channel_pairs_) {
-      Constraint c;
-      c.kind = ConstraintKind::Before;
-      c.has_ref = true;
-      c.ref = pointRef(next, "start");
-      c.terms.push_back(pointRef(prev, "end"));
-      block_.constraints.push_back(std::move(c));
-    }
-    // Markers after every reference is resolved (resolution creates the generated ones).
-    for (size_t i = 0; i < parts_.size(); ++i) {
-      Part& p = parts_[i];
-      if (p.count == 0) continue;
-      std::vector<SpeechMarker> markers = p.marks;
-      for (uint32_t w : p.generated) {
-        SpeechMarker m;
-        m.id = "w" + std::to_string(w);
-        m.word_index = w;
-        m.pos = p.pos;
-        markers.push_back(std::move(m));
-      }
-      std::stable_sort(markers.begin(), markers.end(),
-                       [](const SpeechMarker& a, const SpeechMarker& b) { return a.word_index < b.word_index; });
-      speeches[i].markers = std::move(markers);
-    }
-    for (const Slot& slot : slots_) {
-      if (slot.index < 0) continue;
-      if (slot.is_part) block_.behaviors.push_back(std::move(speeches[static_cast<size_t>(slot.index)]));
-      else block_.behaviors.push_back(std::move(pending_[static_cast<size_t>(slot.index)].b));
-    }
+    v_.slots.push_back({false, static_cast<int>(v_.pending.size())});
+    v_.pending.push_back(std::move(p));
+    return v_.pending.back().b.id;
   }
 
   static constexpr size_t kNone = std::numeric_limits<size_t>::max();
@@ -657,12 +530,9 @@ class VhmlReader {
   Document& doc_;
   Diagnostics& out_;
   Block block_;
-  std::vector<Part> parts_;
+  VhmlParts v_;
   int cur_ = 0;
   std::vector<std::pair<int, uint32_t>> word_part_;  // global word index -> (part, word)
-  std::vector<Pending> pending_;
-  std::vector<Slot> slots_;
-  std::vector<std::pair<std::string, std::string>> channel_pairs_;
   std::string last_gaze_, last_head_, last_gesture_, last_emotion_;
   size_t open_mouth_ = kNone;
   Speaker speaker_;
