@@ -243,7 +243,7 @@ TEST_CASE("fml a time that is not a number is an error at the attribute and drop
   CHECK(hasDiag(d, Severity::Error, 2, 31, "PARSING_FAILURE"));
 }
 
-TEST_CASE("fml repeat=N plays N iterations back to back; huge counts are bounded") {
+TEST_CASE("fml repeat=N plays N iterations back to back, huge counts are bounded") {
   Diagnostics d;
   Block block = onlyBlock(readText(R"(<fml><act><seq repeat="3"><hdmv type="yaw" value="5" end="200"/></seq></act></fml>)", d));
   REQUIRE(block.behaviors.size() == 3);

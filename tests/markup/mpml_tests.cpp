@@ -194,7 +194,7 @@ TEST_CASE("mpml3d methods: unknown method, write, wrong types and extra argument
   CHECK(t.end(block.behaviors[3].id) == doctest::Approx(t.at(block.behaviors[3].id) + 2.0));
 }
 
-TEST_CASE("mpml3d tasks: unstarted tasks play nothing; an event starts one, higher priority pre-empts (decision)") {
+TEST_CASE("mpml3d tasks: unstarted tasks play nothing, an event starts one, higher priority pre-empts (decision)") {
   const char* doc = R"(<MPML3D><Head><Entities><Entity name="k"/></Entities></Head>
 <Body startImmediately="main"><Task name="main" priority="0"><Action>k.speak("long talk")</Action></Task>
 <Task name="alarm" priority="5"><Action>k.speak("look out")</Action></Task>
@@ -267,7 +267,7 @@ TEST_CASE("mpml cli 01: ken speaks from 0") {
 
 // may_fail until the scheduler lexicon offers the gesture HELLO (EXPECTATIONS: "the lexicon must offer ...");
 // without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
-TEST_CASE("mpml cli 03: the second speech follows the first; the gesture at 0" * doctest::may_fail()) {
+TEST_CASE("mpml cli 03: the second speech follows the first, the gesture at 0" * doctest::may_fail()) {
   CliRun r = schedule("mpml/03_nested_containers_strings.mpml");
   CHECK(r.status == 0);
   REQUIRE(!r.plan.is_null());

@@ -81,7 +81,7 @@ TEST_CASE("vhml 01_person_disposition_nested_emotion: SAD until [but], HAPPY to 
   CHECK(boundTo(*happy, "end") == a.id + ":end");
 }
 
-TEST_CASE("vhml 03_faml_look_wait: the wait of look-up delays part B; gaze channel cut") {
+TEST_CASE("vhml 03_faml_look_wait: the wait of look-up delays part B, gaze channel cut") {
   Diagnostics d;
   Block block = onlyBlock(readConformance("vhml/03_faml_look_wait.vhml", d));
   CHECK_MESSAGE(d.size() == 0, dump(d));
@@ -233,7 +233,7 @@ TEST_CASE("vhml the seed lecture example: angry over the first part, surprise ov
   CHECK(angry_voice);
 }
 
-TEST_CASE("vhml persons and outside runs follow each other; names become characters") {
+TEST_CASE("vhml persons and outside runs follow each other, names become characters") {
   Diagnostics d;
   Block block = onlyBlock(readText(R"(<vhml>Hello there.
 <person name="anna" gender="female">I am Anna. <smile/></person>
@@ -264,7 +264,7 @@ TEST_CASE("vhml dmml: only template content is spoken, one warning") {
   CHECK(behaviorAtLine(block, 1, BehaviorType::FaceLexeme));
 }
 
-TEST_CASE("vhml unknown tags keep their text; empty emotions and bad values are diagnosed") {
+TEST_CASE("vhml unknown tags keep their text, empty emotions and bad values are diagnosed") {
   Diagnostics d;
   Block block = onlyBlock(readText(R"(<vhml><b>bold</b> words <angry/> <happy intensity="150">yes</happy> <look-left duration="x"/></vhml>)", d));
   CHECK(speech(block, 0).text == "bold words yes");
@@ -281,7 +281,7 @@ TEST_CASE("vhml unknown tags keep their text; empty emotions and bad values are 
   CHECK(num(*happy, "amount") == doctest::Approx(1.0));
 }
 
-TEST_CASE("vhml jaw-close ends the running jaw-open; wink defaults to the right eye") {
+TEST_CASE("vhml jaw-close ends the running jaw-open, wink defaults to the right eye") {
   Diagnostics d;
   Block block = onlyBlock(readText(R"(<vhml>Say <jaw-open/> aah <jaw-close/> done <wink/> <eyebrow-down which="left"/>.</vhml>)", d));
   CHECK_MESSAGE(d.size() == 0, dump(d));
@@ -342,7 +342,7 @@ TEST_CASE("vhml cli 01: SAD to [but] == HAPPY start, HAPPY to the end") {
   CHECK(r.plan["diagnostics"].empty());
 }
 
-TEST_CASE("vhml cli 03: B starts 0.8 s after A; blinks back to back; tilt with the first blink") {
+TEST_CASE("vhml cli 03: B starts 0.8 s after A, blinks back to back, tilt with the first blink") {
   CliRun r = schedule("vhml/03_faml_look_wait.vhml");
   CHECK(r.status == 0);
   REQUIRE(!r.plan.is_null());
@@ -391,7 +391,7 @@ TEST_CASE("vhml cli 05: gestures at their words, head and gesture channels cut" 
   CHECK(r.plan["diagnostics"].empty());
 }
 
-TEST_CASE("vhml cli 07: p1end between start and end; one warning at 8:39") {
+TEST_CASE("vhml cli 07: p1end between start and end, one warning at 8:39") {
   CliRun r = schedule("vhml/07_mark_embed_paragraph.vhml");
   CHECK(r.status == 0);
   REQUIRE(!r.plan.is_null());
