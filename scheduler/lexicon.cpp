@@ -44,6 +44,9 @@ constexpr auto kEntries = std::to_array<LexiconEntry>({
     gesture(BehaviorType::Gesture, "OPEN", 0.4, 0.2, 0.2, 0.3, 0.5, "both hands open outward"),
     gesture(BehaviorType::Gesture, "CYCLE", 0.4, 0.3, 0.3, 0.2, 0.5, "circular rolling motion"),
     gesture(BehaviorType::Gesture, "STOP", 0.3, 0.15, 0.15, 0.4, 0.4, "palm out, halting"),
+    gesture(BehaviorType::Gesture, "HELLO", 0.4, 0.3, 0.3, 0.2, 0.5, "greeting: raised open hand"),
+    gesture(BehaviorType::Gesture, "SIGH", 0.3, 0.4, 0.4, 0.2, 0.4, "shoulders rise and fall with the breath"),
+    gesture(BehaviorType::Gesture, "BEAT_SINGLE", 0.25, 0.12, 0.12, 0.1, 0.35, "one baton beat (MPML)"),
 
     gesture(BehaviorType::Pointing, "", 0.45, 0.15, 0.15, 0.5, 0.5, "index finger at the target"),
 

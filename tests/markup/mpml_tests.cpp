@@ -265,9 +265,8 @@ TEST_CASE("mpml cli 01: ken speaks from 0") {
   CHECK(r.plan["diagnostics"].empty());
 }
 
-// may_fail until the scheduler lexicon offers the gesture HELLO (EXPECTATIONS: "the lexicon must offer ...");
 // without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
-TEST_CASE("mpml cli 03: the second speech follows the first, the gesture at 0" * doctest::may_fail()) {
+TEST_CASE("mpml cli 03: the second speech follows the first, the gesture at 0") {
   CliRun r = schedule("mpml/03_nested_containers_strings.mpml");
   CHECK(r.status == 0);
   REQUIRE(!r.plan.is_null());
@@ -308,9 +307,8 @@ TEST_CASE("mpml cli 07: faceShift and speech at 0, five warnings, exit 0") {
         std::vector<std::string>{"12:38:warning", "13:9:warning", "14:9:warning", "18:9:warning", "19:9:warning"});
 }
 
-// may_fail until the scheduler lexicon offers the gesture BEAT_SINGLE (EXPECTATIONS: "the lexicon must offer ...");
 // without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
-TEST_CASE("mpml cli seed example: head turn, then yuuki's speech, then ken's beat" * doctest::may_fail()) {
+TEST_CASE("mpml cli seed example: head turn, then yuuki's speech, then ken's beat") {
   CliRun r = schedule("'" + std::string(ANIMA_SOURCE_DIR) + "/examples/seed_mpml.mpml'");
   CHECK(r.status == 0);
   REQUIRE(!r.plan.is_null());
