@@ -265,7 +265,7 @@ TEST_CASE("mpml cli 01: ken speaks from 0") {
   CHECK(r.plan["diagnostics"].empty());
 }
 
-// without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
+// The lexicon offers the gesture (EXPECTATIONS: "the lexicon must offer ...").
 TEST_CASE("mpml cli 03: the second speech follows the first, the gesture at 0") {
   CliRun r = schedule("mpml/03_nested_containers_strings.mpml");
   CHECK(r.status == 0);
@@ -307,7 +307,7 @@ TEST_CASE("mpml cli 07: faceShift and speech at 0, five warnings, exit 0") {
         std::vector<std::string>{"12:38:warning", "13:9:warning", "14:9:warning", "18:9:warning", "19:9:warning"});
 }
 
-// without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
+// The lexicon offers the gesture (EXPECTATIONS: "the lexicon must offer ...").
 TEST_CASE("mpml cli seed example: head turn, then yuuki's speech, then ken's beat") {
   CliRun r = schedule("'" + std::string(ANIMA_SOURCE_DIR) + "/examples/seed_mpml.mpml'");
   CHECK(r.status == 0);

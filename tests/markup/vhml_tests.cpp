@@ -367,7 +367,7 @@ TEST_CASE("vhml cli 03: B starts 0.8 s after A, blinks back to back, tilt with t
   CHECK(syncAt(*blink1, "start") > syncAt(*b, "start"));
 }
 
-// without it the realizer drops the gesture with CANNOT_CREATE_BEHAVIOR, as the rules say.
+// The lexicon offers the gesture (EXPECTATIONS: "the lexicon must offer ...").
 TEST_CASE("vhml cli 05: gestures at their words, head and gesture channels cut") {
   CliRun r = schedule("vhml/05_gml_gestures.vhml");
   CHECK(r.status == 0);
