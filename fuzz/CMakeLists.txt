@@ -11,7 +11,8 @@ endif()
 # anima_fuzz_target(name source seed_dir [libraries...])
 #   name      test and executable suffix: fuzz_<name>, CTest fuzz/<name>
 #   source    file in fuzz/
-#   seed_dir  folder under tests/data/conformance whose files seed the corpus
+#   seed_dir  folder under tests/data/conformance whose files seed the corpus, or a list of globs
+#             relative to tests/data (e.g. "assets/*.glb;fuzz/gltf/*") for other inputs
 function(anima_fuzz_target name source seed_dir)
   set(target fuzz_${name})
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${source})
@@ -34,11 +35,16 @@ function(anima_fuzz_target name source seed_dir)
   anima_warnings(${target})
 
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
-  file(GLOB_RECURSE seeds ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.xml
-                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.bml
-                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.fml
-                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.vhml
-                          ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.mpml)
+  if(seed_dir MATCHES "[*]")
+    list(TRANSFORM seed_dir PREPEND ${PROJECT_SOURCE_DIR}/tests/data/)
+    file(GLOB seeds ${seed_dir})
+  else()
+    file(GLOB_RECURSE seeds ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.xml
+                            ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.bml
+                            ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.fml
+                            ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.vhml
+                            ${PROJECT_SOURCE_DIR}/tests/data/conformance/${seed_dir}/*.mpml)
+  endif()
   file(MAKE_DIRECTORY ${corpus})
   set(n 0)
   foreach(seed ${seeds})
@@ -59,3 +65,4 @@ anima_fuzz_target(bml fuzz_bml.cpp bml anima_realizer anima_scheduler anima_mark
 anima_fuzz_target(fml fuzz_fml.cpp fml anima_markup)
 anima_fuzz_target(vhml fuzz_vhml.cpp vhml anima_markup)
 anima_fuzz_target(mpml fuzz_mpml.cpp mpml anima_markup)
+anima_fuzz_target(gltf fuzz_gltf.cpp "assets/*.glb;fuzz/gltf/*.gltf;fuzz/gltf/*.glb" anima_character)
