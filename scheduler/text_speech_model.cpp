@@ -1,4 +1,6 @@
-// The deterministic speech timing model used until a TTS engine is plugged in.
+// The deterministic speech timing model used until a TTS engine is plugged in: syllables (vowel
+// groups) at a fixed rate, pauses at punctuation, and SML/SSML-style rate prosody (a rate of r
+// makes its words last 1/r as long, as SSML 1.1 §3.2.4 `prosody rate` describes a relative rate).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -37,7 +39,18 @@ int TextSpeechModel::syllables(std::string_view word) {
   return std::max(1, groups) + (digits * 3 + 1) / 2;
 }
 
-std::vector<double> TextSpeechModel::wordStarts(std::string_view text) {
+double TextSpeechModel::rateOf(uint32_t word, std::span<const markup::ProsodySpan> prosody) {
+  double rate = 1.0;
+  for (const auto& span : prosody) {
+    if (span.kind != "rate" || word < span.first_word || word >= span.end_word) continue;
+    if (std::isfinite(span.scale) && span.scale > 0.0) rate *= span.scale;
+  }
+  return rate;
+}
+
+std::vector<double> TextSpeechModel::wordStarts(std::string_view text) { return wordStarts(text, {}); }
+
+std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::ProsodySpan> prosody) {
   std::vector<double> starts;
   double t = 0.0;
   size_t i = 0;
@@ -47,12 +60,14 @@ std::vector<double> TextSpeechModel::wordStarts(std::string_view text) {
     size_t b = i;
     while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
     std::string_view word = text.substr(b, i - b);
+    const auto index = static_cast<uint32_t>(starts.size());
     starts.push_back(t);
     int syl = syllables(word);
-    t += syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
+    double slot = syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
     char last = word.back();
-    if (last == ',' || last == ';' || last == ':') t += kCommaPause_s;
-    else if (last == '.' || last == '!' || last == '?') t += kSentencePause_s;
+    if (last == ',' || last == ';' || last == ':') slot += kCommaPause_s;
+    else if (last == '.' || last == '!' || last == '?') slot += kSentencePause_s;
+    t += prosody.empty() ? slot : slot / rateOf(index, prosody);
   }
   starts.push_back(t);
   return starts;
@@ -60,7 +75,7 @@ std::vector<double> TextSpeechModel::wordStarts(std::string_view text) {
 
 SpeechTimes TextSpeechModel::time(const markup::Behavior& speech) const {
   SpeechTimes out;
-  std::vector<double> starts = wordStarts(speech.text);
+  std::vector<double> starts = wordStarts(speech.text, speech.prosody);
   const size_t words = starts.size() - 1;
   const double natural = starts.back();
   // Explicit marker times are absolute anchors; text after the last one keeps its own length.

@@ -2,6 +2,8 @@
 // unseen files (DMML templates, unknown tags, jaw-close, clamping, nesting).
 #include <doctest/doctest.h>
 
+#include <fstream>
+
 #include "lang_timing.h"
 
 using namespace anima::markup;
@@ -410,6 +412,38 @@ TEST_CASE("vhml cli 09: B at A:end + 0.5") {
   REQUIRE((a && b));
   CHECK(syncAt(*b, "start") == doctest::Approx(syncAt(*a, "end") + 0.5));
   CHECK(r.plan["diagnostics"].empty());
+}
+
+// EXPECTATIONS 09: "At -20 % rate, "Slowly now." lasts longer than at the default rate." The same
+// text with and without the <rate> element, each with a mark before "Higher": the slowed words
+// last 1/0.8 as long, the rest is unchanged, and the conformance file's A matches the variant.
+TEST_CASE("vhml cli 09: rate -20 percent stretches Slowly now. by 1/0.8, the rest unchanged") {
+  auto variant = [](const std::string& name, const std::string& first) {
+    std::string path = std::string(ANIMA_BINARY_DIR) + "/vhml09_" + name + ".vhml";
+    std::ofstream(path) << "<vhml>\n  <person>\n    " << first
+                        << "<mark name=\"m\"/><pitch middle=\"+10%\" range=\"+20%\">Higher and wider.</pitch>\n"
+                           "    <volume level=\"loud\">Louder!</volume>\n  </person>\n</vhml>\n";
+    return path;
+  };
+  CliRun plain = schedule("'" + variant("plain", "Slowly now.") + "'");
+  CliRun slow = schedule("'" + variant("slow", "<rate speed=\"-20%\">Slowly now.</rate>") + "'");
+  CliRun conf = schedule("vhml/09_sml_sable_like.vhml");
+  REQUIRE((!plain.plan.is_null() && !slow.plan.is_null() && !conf.plan.is_null()));
+  CHECK((plain.status == 0 && slow.status == 0 && conf.status == 0));
+  const auto* p = planned(plain.plan["blocks"][0], 2, "speech");
+  const auto* s = planned(slow.plan["blocks"][0], 2, "speech");
+  const auto* a = planned(conf.plan["blocks"][0], 4, "speech", 0);
+  REQUIRE((p && s && a));
+  CHECK((*a)["text"] == (*s)["text"]);
+  const double slowed = syncAt(*p, "m") - syncAt(*p, "start");
+  CHECK(slowed > 0.0);
+  CHECK(syncAt(*s, "m") - syncAt(*s, "start") == doctest::Approx(slowed / 0.8));
+  CHECK(syncAt(*s, "end") - syncAt(*s, "m") == doctest::Approx(syncAt(*p, "end") - syncAt(*p, "m")));
+  const double d_plain = syncAt(*p, "end") - syncAt(*p, "start");
+  const double d_conf = syncAt(*a, "end") - syncAt(*a, "start");
+  CHECK(d_conf > d_plain);
+  CHECK(d_conf == doctest::Approx(syncAt(*s, "end") - syncAt(*s, "start")));
+  CHECK(d_conf == doctest::Approx(d_plain + slowed * (1.0 / 0.8 - 1.0)));
 }
 
 TEST_CASE("vhml cli seed example: angry over the first words, short pause, surprise to the end") {
