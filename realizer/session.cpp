@@ -14,13 +14,54 @@ Session::Session(SessionOptions options)
     : options_(std::move(options)), speech_(speechOrDefault(options_)), composer_(*speech_, options_.scene) {}
 
 bool Session::hasErrors() const {
-  for (const auto& i : issues_)
+  for (const auto& i : issues())
     if (i.diagnostic.severity == markup::Severity::Error) return true;
   return false;
 }
 
+const std::vector<Session::Issue>& Session::issues() const {
+  finish();
+  return issues_;
+}
+
+const std::vector<scheduler::BlockPlan>& Session::plans() const {
+  finish();
+  return composer_.plans();
+}
+
+void Session::addIssue(Issue issue) const {
+  // Grouped by document: after every issue of this or an earlier submission.
+  auto at = std::upper_bound(issues_.begin(), issues_.end(), issue.sequence,
+                             [](int seq, const Issue& i) { return seq < i.sequence; });
+  issues_.insert(at, std::move(issue));
+}
+
+void Session::flush(double until_s, bool all) const {
+  size_t n = 0;
+  while (n < pending_.size() && (all || pending_[n].time_s <= until_s)) ++n;
+  for (size_t k = 0; k < n; ++k) {
+    PendingBlock& p = pending_[k];
+    markup::Diagnostics diags;
+    const size_t before = composer_.plans().size();
+    composer_.submit(p.block, p.file, p.time_s, diags);
+    const int group = groups_++;
+    if (composer_.plans().size() > before) block_group_.push_back(group);
+    for (auto& d : diags.items()) {
+      if (d.file.empty()) d.file = p.file;
+      addIssue({p.sequence, p.time_s, std::move(d), group});
+    }
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
+void Session::advanceTo(double now_s) { flush(now_s, false); }
+
+void Session::finish() const { flush(0.0, true); }
+
 void Session::submit(std::string_view bytes, const std::string& file, const std::string& base_dir,
                      double submitted_s) {
+  // Blocks of earlier documents due by now go first (stable: document order for equal times).
+  flush(submitted_s, false);
   const int sequence = submissions_++;
   markup::ReadOptions ro;
   ro.file = file;
@@ -30,28 +71,34 @@ void Session::submit(std::string_view bytes, const std::string& file, const std:
   ro.document_index = sequence;
   markup::Diagnostics diags;
   markup::Document doc = markup::readDocument(bytes, ro, diags);
-  for (auto& block : doc.blocks) {
-    block.submitted_s = submitted_s;
-    auto shared = std::make_shared<const markup::Block>(std::move(block));
-    const size_t before = composer_.plans().size();
-    composer_.submit(shared, file, submitted_s, diags);
-    if (composer_.plans().size() > before) block_submission_.push_back(sequence);
-  }
+  const int reader_group = groups_;  // the group of the first block flushed below, if any
   for (auto& d : diags.items()) {
     if (d.file.empty()) d.file = file;
-    issues_.push_back({sequence, submitted_s, std::move(d)});
+    addIssue({sequence, submitted_s, std::move(d), reader_group});
   }
+  for (auto& block : doc.blocks) {
+    const double delay = std::isfinite(block.submit_delay_s) ? std::max(0.0, block.submit_delay_s) : 0.0;
+    const double at = submitted_s + delay;
+    block.submitted_s = at;
+    auto pos = std::upper_bound(pending_.begin(), pending_.end(), at,
+                                [](double t, const PendingBlock& p) { return t < p.time_s; });
+    pending_.insert(pos, PendingBlock{at, sequence, std::make_shared<const markup::Block>(std::move(block)), file});
+  }
+  flush(submitted_s, false);
+  if (groups_ == reader_group) ++groups_;
 }
 
 void Session::submitUnreadable(const std::string& file, double submitted_s) {
+  flush(submitted_s, false);
   markup::Diagnostics diags;
   diags.report(markup::Severity::Error, markup::BmlWarning::PARSING_FAILURE, "IO_ERROR", file, {1, 1},
                "cannot read file");
-  issues_.push_back({submissions_++, submitted_s, diags.items().front()});
+  addIssue({submissions_++, submitted_s, diags.items().front(), groups_++});
 }
 
 std::vector<FeedbackEvent> Session::feedback() const {
   std::vector<FeedbackEvent> events;
+  finish();
   int order = 0;
   auto push = [&](double t, int seq, FeedbackKind kind, std::string line) {
     events.push_back({t, seq, kind, order++, std::move(line)});
@@ -60,7 +107,7 @@ std::vector<FeedbackEvent> Session::feedback() const {
   for (size_t i = 0; i < plans.size(); ++i) {
     const scheduler::BlockPlan& p = plans[i];
     const markup::Block& b = *p.block;
-    const int seq = block_submission_[i];
+    const int seq = block_group_[i];
     const std::string character = b.character.empty() ? std::string(kDefaultCharacterId) : b.character;
     push(p.submitted_s, seq, FeedbackKind::Prediction,
          predictionLine(b.id, p.start_s, p.start_s + p.planned_end_s, character));
@@ -88,7 +135,7 @@ std::vector<FeedbackEvent> Session::feedback() const {
     if (d.bml_type == markup::BmlWarning::None) continue;
     std::string id = d.feedback_id.empty() ? d.file : d.feedback_id;
     std::string character = d.character.empty() ? std::string(kDefaultCharacterId) : d.character;
-    push(issue.time_s, issue.sequence, FeedbackKind::Warning,
+    push(issue.time_s, issue.group, FeedbackKind::Warning,
          warningLine(id, markup::bmlWarningName(d.bml_type), d.message, character));
   }
   sortFeedback(events);

@@ -2,6 +2,12 @@
 // A realizer session: documents submitted at times on the realizer clock are read, planned and
 // composed; the session answers with the plan and the BML feedback it implies. This is the
 // library API that the CLI (`schedule`, `perform`) and embedding applications use.
+//
+// A document's blocks are submitted to the Composer at the document's time plus the block's
+// submit_delay_s (an MPML3D Task started by an event). Blocks wait in a queue ordered by that
+// time, stable by document and block order, and leave it when the clock reaches them: when a
+// later document is submitted, on advanceTo(), or when the results are read (which ends the run).
+// So the Composer always sees submissions in non-decreasing time order across documents.
 
 #include <memory>
 #include <string>
@@ -29,32 +35,60 @@ class Session {
  public:
   explicit Session(SessionOptions options = {});
 
-  // Reads one document and plans its blocks as submitted at submitted_s. Submissions must come
-  // in non-decreasing time order. Problems become diagnostics; nothing throws.
+  // Reads one document submitted at submitted_s (seconds, realizer clock) and queues its blocks,
+  // each at submitted_s + its submit_delay_s; blocks due by submitted_s are planned at once.
+  // Documents must come in non-decreasing time order, and no earlier than a block already
+  // planned (results already read end the run). Problems become diagnostics; nothing throws.
   void submit(std::string_view bytes, const std::string& file, const std::string& base_dir, double submitted_s);
 
   // A document that could not be read: an error (and a PARSING_FAILURE warning for clients).
   void submitUnreadable(const std::string& file, double submitted_s);
 
+  // Plans every queued block due at or before now_s (seconds, realizer clock), in time order.
+  void advanceTo(double now_s);
+  // Plans every queued block. The accessors below call it, so they always show the whole run.
+  void finish() const;
+  // Blocks read but not yet submitted to the Composer.
+  size_t pendingBlocks() const { return pending_.size(); }
+
   struct Issue {
     int sequence = 0;          // the submission it came from
     double time_s = 0.0;       // when a BML client hears of it
     markup::Diagnostic diagnostic;
+    int group = 0;             // delivery order among feedback due at the same time (see feedback())
   };
-  const std::vector<Issue>& issues() const { return issues_; }
+  // Diagnostics grouped by document in submission order (within one: the reader's, then the
+  // planning of each block as it was submitted).
+  const std::vector<Issue>& issues() const;
   bool hasErrors() const;
-  const std::vector<scheduler::BlockPlan>& plans() const { return composer_.plans(); }
+  const std::vector<scheduler::BlockPlan>& plans() const;
 
   // Every feedback line the plan implies, in delivery order (virtual clock).
   std::vector<FeedbackEvent> feedback() const;
 
  private:
+  struct PendingBlock {
+    double time_s = 0.0;  // when it is submitted to the Composer
+    int sequence = 0;     // the document it came from
+    std::shared_ptr<const markup::Block> block;
+    std::string file;
+  };
+  void flush(double until_s, bool all) const;
+  void addIssue(Issue issue) const;
+
   SessionOptions options_;
   std::shared_ptr<const scheduler::SpeechTiming> speech_;
-  scheduler::Composer composer_;
-  std::vector<Issue> issues_;
+  // Reading the results plans the queued blocks first (finish()), hence mutable: the observable
+  // state of a session is the whole run.
+  mutable scheduler::Composer composer_;
+  mutable std::vector<Issue> issues_;
+  mutable std::vector<PendingBlock> pending_;  // ordered by time_s, then sequence, then block order
+  // Per plan: its delivery group. Each block submitted to the Composer opens a group, in
+  // submission order; a document's reader diagnostics share the group of its first block
+  // planned at the document's time (or get one of their own).
+  mutable std::vector<int> block_group_;
+  mutable int groups_ = 0;
   int submissions_ = 0;
-  std::vector<int> block_submission_;  // per plan: the submission index
 };
 
 }  // namespace anima::realizer
