@@ -1,14 +1,61 @@
 #include "markup/reader.h"
 
+#include <array>
+
 #include "markup/detail/readers.h"
 
 namespace anima::markup {
 namespace detail {
+namespace {
+
+// shared/reference/fml-vhml-mpml.md §3: FML-APML (Greta) and SAIBA FML are intent languages,
+// not iFACE FML. A root <fml> is iFACE FML when any child is one of its elements; one whose
+// children are only intents (as inside <fml-apml>) is Greta's or SAIBA's, which Anima does not
+// plan.
+constexpr std::array kIfaceFmlChildren = {"model", "story", "act", "action", "par", "seq", "excl",
+                                          "talk", "expr", "hdmv", "fap", "behavior", "template", "event"};
+constexpr std::array kApmlIntents = {"certainty", "turntaking", "theme", "rheme", "performative", "emotion",
+                                     "world", "belief-relation", "emphasis", "backchannel", "other", "beat",
+                                     "deictic", "iconic", "rest", "gaze", "laugh", "world-person", "world-place"};
+
+template <size_t N>
+bool isOneOf(std::string_view name, const std::array<const char*, N>& names) {
+  for (const char* n : names)
+    if (name == n) return true;
+  return false;
+}
+
+// The first child element of an <fml> root that marks it as intent markup; null for iFACE FML.
+pugi::xml_node intentChild(pugi::xml_node root) {
+  pugi::xml_node intent;
+  for (pugi::xml_node c : root.children()) {
+    if (c.type() != pugi::node_element) continue;
+    std::string_view name = localName(c.name());
+    if (isOneOf(name, kIfaceFmlChildren)) return {};
+    if (!intent && isOneOf(name, kApmlIntents)) intent = c;
+  }
+  return intent;
+}
+
+// Why a root that selects no reader is not read: FML-APML and SAIBA FML get their own message.
+std::string unknownRootMessage(pugi::xml_node root) {
+  std::string_view name = localName(root.name());
+  if (name == "fml-apml")
+    return "<fml-apml> is FML-APML (Greta's communicative-intent language), not iFACE FML; Anima does not plan "
+           "intents and reads no FML-APML: the document is not realized";
+  if (name == "fml")
+    return std::string("<fml> holds communicative intents (<") + intentChild(root).name() +
+           ">, FML-APML or SAIBA FML), not iFACE FML (model, story, act, talk, expr, hdmv, fap); Anima does not "
+           "plan intents: the document is not realized";
+  return std::string("unknown root element <") + root.name() + ">: expected bml, fml, vhml, mpml or mpml3d";
+}
+
+}  // namespace
 
 Language languageOf(pugi::xml_node root) {
   std::string_view name = localName(root.name());
   if (name == "bml" || name == "act") return Language::Bml;
-  if (name == "fml") return Language::Fml;
+  if (name == "fml") return intentChild(root) ? Language::Unknown : Language::Fml;
   if (name == "vhml") return Language::Vhml;
   if (name == "mpml" || name == "MPML") return Language::Mpml;
   if (name == "mpml3d" || name == "MPML3D" || name == "Mpml3d") return Language::Mpml3d;
@@ -31,8 +78,7 @@ Document readDocument(std::string_view bytes, const ReadOptions& options, Diagno
     case Language::Mpml3d: detail::readMpml(source, options, doc, out); break;
     case Language::Unknown:
       out.error(BmlWarning::PARSING_FAILURE, options.file, source.pos(source.root()),
-                std::string("unknown root element <") + source.root().name() +
-                    ">: expected bml, fml, vhml, mpml or mpml3d");
+                detail::unknownRootMessage(source.root()));
       break;
   }
   for (auto& block : doc.blocks) block.submitted_s = options.submitted_s;
