@@ -51,8 +51,7 @@ double TextSpeechModel::rateOf(uint32_t word, std::span<const markup::ProsodySpa
 std::vector<double> TextSpeechModel::wordStarts(std::string_view text) { return wordStarts(text, {}); }
 
 std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::ProsodySpan> prosody) {
-  std::vector<double> starts;
-  double t = 0.0;
+  std::vector<double> slots;  // per word: seconds from its start to the next word's, at the normal rate
   size_t i = 0;
   while (i < text.size()) {
     while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
@@ -60,14 +59,36 @@ std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span
     size_t b = i;
     while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
     std::string_view word = text.substr(b, i - b);
-    const auto index = static_cast<uint32_t>(starts.size());
-    starts.push_back(t);
     int syl = syllables(word);
     double slot = syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
     char last = word.back();
     if (last == ',' || last == ';' || last == ':') slot += kCommaPause_s;
     else if (last == '.' || last == '!' || last == '?') slot += kSentencePause_s;
-    t += prosody.empty() ? slot : slot / rateOf(index, prosody);
+    slots.push_back(slot);
+  }
+  const size_t words = slots.size();
+  // Rate spans as steps of a running sum of log scales, so that nested spans multiply and the
+  // cost stays linear in words + spans however many spans there are (rateOf() per word is not).
+  std::vector<double> log_rate_step;
+  for (const auto& span : prosody) {
+    if (span.kind != "rate" || !std::isfinite(span.scale) || span.scale <= 0.0) continue;
+    const size_t first = std::min<size_t>(span.first_word, words), end = std::min<size_t>(span.end_word, words);
+    if (first >= end) continue;
+    if (log_rate_step.empty()) log_rate_step.assign(words + 1, 0.0);
+    log_rate_step[first] += std::log(span.scale);
+    log_rate_step[end] -= std::log(span.scale);
+  }
+  std::vector<double> starts;
+  starts.reserve(words + 1);
+  double t = 0.0, log_rate = 0.0;
+  for (size_t k = 0; k < words; ++k) {
+    starts.push_back(t);
+    if (log_rate_step.empty()) {
+      t += slots[k];
+    } else {
+      log_rate += log_rate_step[k];
+      t += slots[k] / std::exp(log_rate);
+    }
   }
   starts.push_back(t);
   return starts;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "scheduler/speech_timing.h"
@@ -127,6 +128,31 @@ TEST_CASE("textModelExplicitMarkerTimesStayAnchorsUnderRate") {
   const auto starts = TextSpeechModel::wordStarts(b.text, b.prosody);
   // The slowed text after the anchor keeps its (slowed) length.
   CHECK(t.duration_s == doctest::Approx(std::max(starts.back(), 1.0 + (starts.back() - starts[2]))));
+}
+
+TEST_CASE("textModelManyOverlappingRateSpansAgreeWithRateOf") {
+  std::string text;
+  for (int k = 0; k < 200; ++k) text += (k % 7 == 6) ? "word. " : "syllable ";
+  std::vector<markup::ProsodySpan> spans;
+  for (uint32_t k = 0; k < 300; ++k)  // nested and overlapping, some past the end
+    spans.push_back(span(k % 190, k % 190 + 1 + (k * 37) % 40, "rate", 0.6 + 0.1 * static_cast<double>(k % 9)));
+  const auto plain = TextSpeechModel::wordStarts(text);
+  const auto rated = TextSpeechModel::wordStarts(text, spans);
+  REQUIRE(rated.size() == plain.size());
+  for (size_t k = 0; k + 1 < plain.size(); ++k) {
+    CAPTURE(k);
+    const double rate = TextSpeechModel::rateOf(static_cast<uint32_t>(k), spans);
+    CHECK(rated[k + 1] - rated[k] == doctest::Approx((plain[k + 1] - plain[k]) / rate));
+  }
+  // One span per word over a long text: linear in words + spans.
+  std::string big;
+  std::vector<markup::ProsodySpan> per_word;
+  for (uint32_t k = 0; k < 100000; ++k) {
+    big += "go ";
+    per_word.push_back(span(k, k + 1, "rate", 0.5));
+  }
+  const auto slow = TextSpeechModel::wordStarts(big, per_word);
+  CHECK(slow.back() == doctest::Approx(TextSpeechModel::wordStarts(big).back() * 2.0));
 }
 
 }  // TEST_SUITE
