@@ -37,22 +37,23 @@ glm::vec3 transformPoint(const Transform& t, const glm::vec3& p) {
 }
 
 glm::quat rotationBetween(const glm::vec3& from, const glm::vec3& to) {
-  const float lf = glm::length(from);
-  const float lt = glm::length(to);
-  if (!(lf > 1e-12f) || !(lt > 1e-12f)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-  const glm::vec3 a = from / lf;
-  const glm::vec3 b = to / lt;
-  const float d = glm::dot(a, b);
-  if (d < -0.999999f) {
-    // Antiparallel: any perpendicular axis works; pick the one least aligned with a.
+  // Half-way quaternion from unnormalised inputs: (|a||b| + a.b, a x b), normalised once.
+  const float r = std::sqrt(glm::dot(from, from) * glm::dot(to, to));
+  if (!(r > 1e-24f)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  const float d = glm::dot(from, to);
+  if (d < -0.999999f * r) {
+    // Antiparallel: any perpendicular axis works; pick the one least aligned with `from`.
+    const glm::vec3 a = from * (1.0f / std::sqrt(glm::dot(from, from)));
     glm::vec3 axis = std::fabs(a.x) < 0.9f ? glm::cross(glm::vec3(1, 0, 0), a)
                                            : glm::cross(glm::vec3(0, 1, 0), a);
     axis = glm::normalize(axis);
     return glm::quat(0.0f, axis.x, axis.y, axis.z);
   }
-  const glm::vec3 c = glm::cross(a, b);
-  // Half-way quaternion: (1 + d, c) normalised.
-  return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+  const glm::vec3 c = glm::cross(from, to);
+  const float w = r + d;
+  // |(w, c)|^2 = w^2 + |c|^2 = 2 r w (as |c|^2 + d^2 = r^2).
+  const float s = 1.0f / std::sqrt(w * w + glm::dot(c, c));
+  return glm::quat(w * s, c.x * s, c.y * s, c.z * s);
 }
 
 glm::quat safeNormalize(const glm::quat& q) {

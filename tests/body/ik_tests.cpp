@@ -365,4 +365,92 @@ TEST_CASE("gazeRespectsMaxAnglesAndDegenerateTargets") {
   for (const auto& t : local) CHECK(finite(t.rotation));
 }
 
+TEST_CASE("ccdLimitsEachStepToMaxStep") {
+  // One joint, one iteration: the single step must stop at max_step_rad about the aiming axis.
+  glm::quat rot[1] = {{1, 0, 0, 0}};
+  const glm::vec3 off[1] = {{0, 1, 0}};
+  IkChain chain{{0, 0, 0}, {1, 0, 0, 0}, rot, off, {}};
+  for (const float step_deg : {5.0f, 30.0f, 90.0f}) {
+    rot[0] = glm::quat(1, 0, 0, 0);
+    REQUIRE(CcdJob{&chain, {1, 0, 0}, 1, 0.0f, deg(step_deg), nullptr}.run());
+    CHECK(rotationDistance(rot[0], glm::quat(1, 0, 0, 0)) == doctest::Approx(deg(step_deg)).epsilon(1e-4));
+    const glm::vec3 e = endOf(chain);  // turned about -Z, towards +X
+    CHECK(e.x == doctest::Approx(std::sin(deg(step_deg))).epsilon(1e-4));
+    CHECK(std::fabs(e.z) < 1e-6f);
+  }
+  // Antiparallel target: a half turn, clamped as well.
+  rot[0] = glm::quat(1, 0, 0, 0);
+  REQUIRE(CcdJob{&chain, {0, -1, 0}, 1, 0.0f, deg(20), nullptr}.run());
+  CHECK(rotationDistance(rot[0], glm::quat(1, 0, 0, 0)) == doctest::Approx(deg(20)).epsilon(1e-4));
+}
+
+TEST_CASE("ccdKeepsLocalRotationsUnitLength") {
+  Chain4 c;
+  IkChain chain = c.chain();
+  REQUIRE(CcdJob{&chain, {0.3f, 0.4f, 0.2f}, 200, 0.0f, 3.14159265f, nullptr}.run());
+  for (const auto& q : c.rot) CHECK(glm::length(q) == doctest::Approx(1.0f).epsilon(1e-5));
+}
+
+TEST_CASE("gazeAimsAnOffsetOriginExactlyWithOneJoint") {
+  // A single head joint with the aim origin far off its pivot: the analytic offset aim must put
+  // the target on the face axis (a plain direction aim about the pivot would miss by degrees).
+  Skeleton s;
+  s.names = {"head"};
+  s.parents = {-1};
+  s.rest_local.resize(1);
+  s.rest_local[0].translation = {0, 1.6f, 0};
+  std::vector<Transform> local = s.rest_local;
+  std::vector<glm::mat4> model(1);
+  REQUIRE(LocalToModelJob{s.parents, local, glm::mat4(1.0f), model}.run());
+  const GazeJoint chain[] = {{0, 1.0f}};
+  GazeJob job;
+  job.parents = s.parents;
+  job.model = model;
+  job.chain = chain;
+  job.origin_local = {0.1f, 0.2f, 0.15f};
+  job.local = local;
+  for (const glm::vec3 target : {glm::vec3(1.0f, 1.7f, 0.5f), glm::vec3(-0.4f, 2.5f, -0.8f), glm::vec3(0.0f, 1.0f, 3.0f)}) {
+    job.target = target;
+    REQUIRE(job.run());
+    std::vector<glm::mat4> after(1);
+    REQUIRE(LocalToModelJob{s.parents, local, glm::mat4(1.0f), after}.run());
+    const glm::vec3 origin = glm::vec3(after[0] * glm::vec4(job.origin_local, 1));
+    const glm::vec3 fwd = glm::vec3(after[0] * glm::vec4(0, 0, 1, 0));
+    CHECK(glm::dot(fwd, target - origin) > 0.0f);
+    CHECK(glm::length(glm::cross(fwd, glm::normalize(target - origin))) < std::sin(deg(0.01f)));
+    // Idempotent: the job reads the unchanged model pose, so a second run gives the same pose.
+    const glm::quat first = local[0].rotation;
+    REQUIRE(job.run());
+    CHECK(glm::length(glm::vec4(local[0].rotation.x - first.x, local[0].rotation.y - first.y,
+                                local[0].rotation.z - first.z, local[0].rotation.w - first.w)) < 1e-6f);
+  }
+}
+
+TEST_CASE("gazeWeightsShareTheTurn") {
+  // Two joints on one pivot line: the lower one with weight 0.5 takes half of the full turn (the
+  // normalised lerp is exact at 0.5), the upper one the rest.
+  Skeleton s;
+  s.names = {"neck", "head"};
+  s.parents = {-1, 0};
+  s.rest_local.resize(2);
+  s.rest_local[1].translation = {0, 0.1f, 0};
+  std::vector<Transform> local = s.rest_local;
+  std::vector<glm::mat4> model(2);
+  REQUIRE(LocalToModelJob{s.parents, local, glm::mat4(1.0f), model}.run());
+  const GazeJoint chain[] = {{0, 0.5f}, {1, 1.0f}};
+  GazeJob job;
+  job.parents = s.parents;
+  job.model = model;
+  job.chain = chain;
+  job.target = {5.0f, 0.1f, 5.0f};  // 45 degrees to the side, at the pivots' height
+  job.local = local;
+  REQUIRE(job.run());
+  CHECK(rotationDistance(local[0].rotation, glm::quat(1, 0, 0, 0)) == doctest::Approx(deg(22.5f)).epsilon(1e-3));
+  CHECK(rotationDistance(local[1].rotation, glm::quat(1, 0, 0, 0)) == doctest::Approx(deg(22.5f)).epsilon(1e-3));
+  job.weight01 = 0.0f;  // gaze blended out: the pose is unchanged
+  REQUIRE(job.run());
+  CHECK(std::fabs(local[0].rotation.w - 1.0f) < 1e-6f);
+  CHECK(std::fabs(local[1].rotation.w - 1.0f) < 1e-6f);
+}
+
 }  // TEST_SUITE
