@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "cli/harness.h"
+#include "realizer/session.h"
 
 using anima::test::near;
 using anima::test::Run;
@@ -207,6 +208,35 @@ TEST_CASE("mpml tasks: the conformance files play their started task as one bloc
     CHECK(near(r.blockTime(r.blocks(":start")[0] + ":start"), 0.0, 1e-6));
     CHECK(r.noDupes());
   }
+}
+
+TEST_CASE("mpml tasks: the Session queues an event-started task until the clock reaches it") {
+  anima::realizer::SessionOptions options;
+  options.events = {{"alarm", "go", 1.5}};
+  anima::realizer::Session session(std::move(options));
+  session.submit(tasksDocument(5), "high.mpml", ".", 0.0);
+  CHECK(session.pendingBlocks() == 1);  // the alarm; the lecture is planned at once
+  session.advanceTo(1.0);
+  CHECK(session.pendingBlocks() == 1);
+  session.advanceTo(1.5);
+  CHECK(session.pendingBlocks() == 0);
+  const auto& plans = session.plans();
+  REQUIRE(plans.size() == 2);
+  CHECK(plans[0].block->id == "lecture");
+  CHECK(plans[0].end_s == doctest::Approx(1.5));
+  CHECK(plans[1].block->id == "alarm");
+  CHECK(plans[1].submitted_s == doctest::Approx(1.5));
+  CHECK(plans[1].block->submitted_s == doctest::Approx(1.5));
+
+  // Reading the results plans what is still queued.
+  anima::realizer::SessionOptions later;
+  later.events = {{"alarm", "go", 9.0}};
+  anima::realizer::Session lazy(std::move(later));
+  lazy.submit(tasksDocument(5), "high.mpml", ".", 0.0);
+  CHECK(lazy.pendingBlocks() == 1);
+  CHECK(lazy.plans().size() == 2);
+  CHECK(lazy.pendingBlocks() == 0);
+  CHECK_FALSE(lazy.hasErrors());
 }
 
 }  // TEST_SUITE
