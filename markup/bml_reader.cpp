@@ -114,9 +114,21 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
 }
 
 // Children of <bml> or <required>; <required> nests at most kMaxDepth deep (XmlSource::load).
+// A block holds at most this many elements (behaviours, constraints): enough for any conversation,
+// and it keeps memory and scheduling time bounded whatever the input (DESIGN.md, Hostile input).
+constexpr size_t kMaxBlockElements = 50000;
+
 void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
   for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
+    if (state.capped) return;
+    if (++state.elements > kMaxBlockElements) {
+      state.capped = true;
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(child),
+                "block has more than " + std::to_string(kMaxBlockElements) +
+                    " elements; this one and the rest are dropped");
+      return;
+    }
     std::string_view local = localName(child.name());
     if (!ctx.isBmlElement(child)) {
       reportSkipped(ctx, state, child, false);

@@ -17,6 +17,9 @@ using markup::SourcePos;
 
 enum Tier { kSpeechTier = 0, kMotionTier = 1, kHoldTier = 2, kTierCount = 3 };
 
+// Relaxations the soft tiers may spend on retries (a few seconds at worst).
+constexpr uint64_t kSoftWorkBudget = 200'000'000;
+
 struct Segment {
   double min_s, default_s, max_s;
   int tier;
@@ -342,28 +345,43 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
 }
 
 void BlockSolver::addSoft(ConstraintGraph& g) {
+  // Per tier: all segments of the tier at once (the usual case: they fit, one pass over the
+  // graph); on a conflict per behaviour, then per segment for the behaviours that conflict. A
+  // segment whose default does not fit stays flexible. The retries are bounded by a work budget
+  // so that a huge conflicting document still finishes: past it, defaults that do not fit at
+  // once are left flexible.
+  auto addSegments = [&](size_t i, int tier) {
+    const BehaviorState& st = state_[i];
+    int count = 0;
+    for (size_t k = 0; k < st.segments.size(); ++k) {
+      if (st.segments[k].tier != tier) continue;
+      int from = st.first_node + static_cast<int>(k);
+      g.addEquality(from + 1, from, st.segments[k].default_s, owners_.internal(static_cast<int>(i)));
+      ++count;
+    }
+    return count;
+  };
   for (int tier = 0; tier < kTierCount; ++tier) {
-    struct Soft {
-      int from, b;
-      double len;
-    };
-    std::vector<Soft> softs;
+    int mark = g.edgeCount();
+    for (size_t i = 0; i < state_.size(); ++i)
+      if (!state_[i].dropped) addSegments(i, tier);
+    if (g.edgeCount() == mark || g.resolveIncremental(mark)) continue;
+    g.removeEdgesFrom(mark);
     for (size_t i = 0; i < state_.size(); ++i) {
       const BehaviorState& st = state_[i];
-      if (st.dropped) continue;
-      for (size_t k = 0; k < st.segments.size(); ++k)
-        if (st.segments[k].tier == tier)
-          softs.push_back({st.first_node + static_cast<int>(k), static_cast<int>(i), st.segments[k].default_s});
-    }
-    if (softs.empty()) continue;
-    int mark = g.edgeCount();
-    for (const Soft& s : softs) g.addEquality(s.from + 1, s.from, s.len, owners_.internal(s.b));
-    if (g.resolveIncremental(mark)) continue;
-    g.removeEdgesFrom(mark);
-    for (const Soft& s : softs) {
+      if (st.dropped || g.work() > kSoftWorkBudget) continue;
       int m = g.edgeCount();
-      g.addEquality(s.from + 1, s.from, s.len, owners_.internal(s.b));
-      if (!g.resolveIncremental(m)) g.removeEdgesFrom(m);
+      int count = addSegments(i, tier);
+      if (count == 0 || g.resolveIncremental(m)) continue;
+      g.removeEdgesFrom(m);
+      if (count == 1) continue;
+      for (size_t k = 0; k < st.segments.size() && g.work() <= kSoftWorkBudget; ++k) {
+        if (st.segments[k].tier != tier) continue;
+        int from = st.first_node + static_cast<int>(k);
+        int m2 = g.edgeCount();
+        g.addEquality(from + 1, from, st.segments[k].default_s, owners_.internal(static_cast<int>(i)));
+        if (!g.resolveIncremental(m2)) g.removeEdgesFrom(m2);
+      }
     }
   }
 }
@@ -423,7 +441,9 @@ bool BlockSolver::run(BlockPlan& out) {
   const size_t limit = b_.behaviors.size() + b_.constraints.size() + 2;
   for (size_t attempt = 0; attempt <= limit; ++attempt) {
     cascade();
-    ConstraintGraph g;
+    // One graph per thread, reused block after block so its buffers keep their capacity.
+    thread_local ConstraintGraph g;
+    g.reset();
     buildHard(g);
     if (!g.solve()) {
       if (dropForCycle(g.cycleOwners())) continue;

@@ -1,8 +1,10 @@
 // Bellman-Ford-Moore (queue-based) longest paths over difference constraints; positive-cycle
-// detection by relaxation count (a node relaxed more than |V| times lies behind a cycle).
+// detection by relaxation count (a node relaxed more than |V| times lies behind a cycle) and,
+// earlier, by loops in the predecessor graph (Tarjan 1981).
 #include "scheduler/constraint_graph.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 
 namespace anima::scheduler {
@@ -11,8 +13,19 @@ constexpr double kEps = 1e-9;
 constexpr double kUnset = -std::numeric_limits<double>::infinity();
 }  // namespace
 
+void ConstraintGraph::reset() {
+  for (int i = 0; i < nodes_; ++i) out_[static_cast<size_t>(i)].clear();
+  nodes_ = 0;
+  work_ = 0;
+  edges_.clear();
+  dist_.clear();
+  pred_edge_.clear();
+  cycle_owners_.clear();
+  addNode();
+}
+
 int ConstraintGraph::addNode() {
-  out_.emplace_back();
+  if (static_cast<size_t>(nodes_) == out_.size()) out_.emplace_back();
   return nodes_++;
 }
 
@@ -35,8 +48,6 @@ void ConstraintGraph::removeEdgesFrom(int first_edge) {
   }
 }
 
-// A loop in the predecessor graph means a positive cycle (Tarjan's early test): found long
-// before the |V| relaxation bound on the small graphs blocks make.
 bool ConstraintGraph::predecessorsLoop(int node) const {
   int v = node;
   for (int i = 0; i <= nodes_; ++i) {
@@ -54,9 +65,10 @@ bool ConstraintGraph::solve() {
   relax_count_.assign(nodes_, 0);
   in_queue_.assign(nodes_, 0);
   dist_[0] = 0.0;
-  std::vector<int> queue{0};
+  queue_.clear();
+  queue_.push_back(0);
   in_queue_[0] = 1;
-  bool ok = run(queue);
+  bool ok = run(false, true);
   // Nodes nothing reaches are unconstrained: place them at the block start.
   if (ok)
     for (auto& d : dist_)
@@ -64,56 +76,77 @@ bool ConstraintGraph::solve() {
   return ok;
 }
 
-bool ConstraintGraph::resolveIncremental(int first_new_edge) {
-  std::vector<double> saved = dist_;
-  std::vector<int> saved_pred = pred_edge_;
+bool ConstraintGraph::resolveIncremental(int first_new_edge, bool want_cycle) {
   dist_.resize(nodes_, 0.0);
   pred_edge_.resize(nodes_, -1);
-  relax_count_.assign(nodes_, 0);
+  // Most added constraints already hold in the current solution: nothing to do.
+  queue_.clear();
   in_queue_.assign(nodes_, 0);
-  std::vector<int> queue;
   for (size_t i = static_cast<size_t>(first_new_edge); i < edges_.size(); ++i) {
-    int f = edges_[i].from;
-    if (!in_queue_[f]) {
-      in_queue_[f] = 1;
-      queue.push_back(f);
+    const Edge& e = edges_[i];
+    if (dist_[e.from] + e.weight > dist_[e.to] + kEps && !in_queue_[e.from]) {
+      in_queue_[e.from] = 1;
+      queue_.push_back(e.from);
     }
   }
-  if (run(queue)) return true;
-  dist_ = std::move(saved);
-  pred_edge_ = std::move(saved_pred);
+  if (queue_.empty()) return true;
+  relax_count_.assign(nodes_, 0);
+  undo_.clear();
+  if (run(true, want_cycle)) return true;
+  for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) {
+    dist_[it->node] = it->dist;
+    pred_edge_[it->node] = it->pred;
+  }
   return false;
 }
 
-bool ConstraintGraph::run(std::vector<int>& queue) {
+// Relaxation in passes over the nodes in index order (Yen 1970): nodes are created in document
+// order and most edges point forward, so a chain of behaviours settles in one pass where a FIFO
+// queue needs one pass per link. A node raised behind the current one waits for the next pass;
+// more than |V| passes, or a loop in the predecessor graph (Tarjan 1981), is a positive cycle.
+bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
   cycle_owners_.clear();
-  size_t head = 0;
-  while (head < queue.size()) {
-    int u = queue[head++];
-    in_queue_[u] = 0;
-    if (head > 4096 && head * 2 > queue.size()) {  // compact the FIFO
-      queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
-      head = 0;
+  std::vector<int>& heap = queue_;  // the current pass, a min-heap of node indices
+  std::vector<int>& next = next_pass_;
+  next.clear();
+  std::make_heap(heap.begin(), heap.end(), std::greater<>());
+  for (int pass = 0; !heap.empty(); ++pass) {
+    if (pass > nodes_) {
+      if (want_cycle) extractCycle(heap.front());
+      return false;
     }
-    if (dist_[u] == kUnset) continue;
-    for (int ei : out_[static_cast<size_t>(u)]) {
-      const Edge& e = edges_[ei];
-      double cand = dist_[u] + e.weight;
-      if (dist_[e.to] == kUnset || cand > dist_[e.to] + kEps) {
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+      int u = heap.back();
+      heap.pop_back();
+      in_queue_[u] = 0;
+      if (dist_[u] == kUnset) continue;
+      work_ += out_[static_cast<size_t>(u)].size();
+      for (int ei : out_[static_cast<size_t>(u)]) {
+        const Edge& e = edges_[ei];
+        double cand = dist_[u] + e.weight;
+        if (dist_[e.to] != kUnset && cand <= dist_[e.to] + kEps) continue;
+        if (record_undo) undo_.push_back({e.to, dist_[e.to], pred_edge_[e.to]});
         dist_[e.to] = cand;
         pred_edge_[e.to] = ei;
         int count = ++relax_count_[e.to];
         bool suspicious = count >= 4 && (count & (count - 1)) == 0;
-        if (count > nodes_ || (e.to == 0 && cand > kEps) || (suspicious && predecessorsLoop(e.to))) {
-          extractCycle(e.to);
+        if ((e.to == 0 && cand > kEps) || (suspicious && predecessorsLoop(e.to))) {
+          if (want_cycle) extractCycle(e.to);
           return false;
         }
-        if (!in_queue_[e.to]) {
-          in_queue_[e.to] = 1;
-          queue.push_back(e.to);
+        if (in_queue_[e.to]) continue;
+        in_queue_[e.to] = 1;
+        if (e.to > u) {
+          heap.push_back(e.to);
+          std::push_heap(heap.begin(), heap.end(), std::greater<>());
+        } else {
+          next.push_back(e.to);
         }
       }
     }
+    std::swap(heap, next);
+    std::make_heap(heap.begin(), heap.end(), std::greater<>());
   }
   return true;
 }

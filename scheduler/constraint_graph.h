@@ -6,6 +6,8 @@
 //
 // Equalities are two opposite edges. Node 0 is the block start; every node must be reachable
 // from it (the block scheduler adds t >= block start for each point), or it is left at 0.
+// A graph can be reset() and reused: its buffers keep their capacity, so a realizer that
+// schedules block after block does not allocate in the steady state.
 
 #include <cstdint>
 #include <vector>
@@ -17,6 +19,8 @@ class ConstraintGraph {
   static constexpr int kNoOwner = -1;
 
   ConstraintGraph() { addNode(); }
+  // Back to a single node (the block start) and no edges, keeping capacity.
+  void reset();
   int addNode();
   int nodeCount() const { return nodes_; }
 
@@ -31,10 +35,13 @@ class ConstraintGraph {
   bool solve();
   // Re-solves after edges were added since the last successful solve, starting from the
   // previous solution (valid because added constraints only raise the least solution).
-  // On failure the previous solution is restored and the caller should remove the edges.
-  bool resolveIncremental(int first_new_edge);
+  // On failure the previous solution is restored and the caller should remove the edges;
+  // cycleOwners() is filled only when want_cycle is set.
+  bool resolveIncremental(int first_new_edge, bool want_cycle = false);
 
   const std::vector<double>& times() const { return dist_; }
+  // Relaxations performed since the last reset(): a measure of work, for budgets.
+  uint64_t work() const { return work_; }
   const std::vector<int>& cycleOwners() const { return cycle_owners_; }
 
  private:
@@ -43,16 +50,23 @@ class ConstraintGraph {
     double weight;
     int owner;
   };
-  bool run(std::vector<int>& queue);
+  struct Undo {
+    int node;
+    double dist;
+    int pred;
+  };
+  bool run(bool record_undo, bool want_cycle);
   bool predecessorsLoop(int node) const;
   void extractCycle(int node);
 
   int nodes_ = 0;
+  uint64_t work_ = 0;
   std::vector<Edge> edges_;
   std::vector<std::vector<int>> out_;  // outgoing edge indices per node, in insertion order
   std::vector<double> dist_;
-  std::vector<int> pred_edge_, relax_count_;
+  std::vector<int> pred_edge_, relax_count_, queue_, next_pass_;
   std::vector<uint8_t> in_queue_;
+  std::vector<Undo> undo_;
   std::vector<int> cycle_owners_;
 };
 

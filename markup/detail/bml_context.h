@@ -91,6 +91,8 @@ struct BlockState {
   std::unordered_set<std::string> skipped;  // ids of skipped custom / unsupported behaviours
   std::unordered_map<std::string, int> generated;  // element name -> count, for generated ids
   bool required_failed = false;  // a behaviour or constraint inside <required> was dropped
+  size_t elements = 0;           // child elements read so far (for the size cap)
+  bool capped = false;           // the size cap was reached and reported
   explicit BlockState(Block& b) : block(b) {}
 };
 

@@ -8,12 +8,28 @@
 namespace anima::markup::detail {
 namespace {
 
-// Offset of the first invalid UTF-8 sequence, or npos.
-size_t firstInvalidUtf8(std::string_view s) {
+// Offset of the first NUL byte or invalid UTF-8 sequence, or npos; *nul tells which. ASCII runs
+// are skipped eight bytes at a time.
+size_t firstBadByte(std::string_view s, bool* nul) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
   size_t n = s.size(), i = 0;
+  *nul = false;
   while (i < n) {
+    if (i + 8 <= n) {
+      uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      bool high = (w & 0x8080808080808080ull) != 0;
+      bool zero = ((w - 0x0101010101010101ull) & ~w & 0x8080808080808080ull) != 0;
+      if (!high && !zero) {
+        i += 8;
+        continue;
+      }
+    }
     unsigned char c = p[i];
+    if (c == 0) {
+      *nul = true;
+      return i;
+    }
     if (c < 0x80) { ++i; continue; }
     size_t len;
     uint32_t cp;
@@ -39,9 +55,11 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 }  // namespace
 
 LineIndex::LineIndex(std::string_view text) : text_(text) {
+  starts_.reserve(text.size() / 32 + 2);
   starts_.push_back(0);
-  for (size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') starts_.push_back(i + 1);
+  for (const char* p = text.data(), *end = text.data() + text.size();
+       (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)))) != nullptr; ++p)
+    starts_.push_back(static_cast<size_t>(p - text.data()) + 1);
 }
 
 SourcePos LineIndex::at(size_t offset) const {
@@ -57,29 +75,27 @@ SourcePos LineIndex::at(size_t offset) const {
 
 bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostics& out) {
   file_ = file;
-  text_.assign(bytes.data(), bytes.size());
+  text_ = bytes;
   lines_.emplace(text_);
-  if (size_t nul = text_.find('\0'); nul != std::string::npos) {
-    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(nul), "NUL byte in document");
+  bool nul = false;
+  if (size_t bad = firstBadByte(text_, &nul); bad != std::string_view::npos) {
+    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(bad), nul ? "NUL byte in document" : "invalid UTF-8 sequence");
     return false;
   }
-  if (size_t bad = firstInvalidUtf8(text_); bad != std::string_view::npos) {
-    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(bad), "invalid UTF-8 sequence");
-    return false;
-  }
+  buffer_.assign(bytes.data(), bytes.size());
   // parse_ws_pcdata keeps the spaces between speech markers; readers skip whitespace-only text.
   // No parse_doctype: a DOCTYPE is skipped, never expanded.
   unsigned options = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_eol |
                      pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
   pugi::xml_parse_result result =
-      doc_.load_buffer(text_.data(), text_.size(), options, pugi::encoding_utf8);
+      doc_.load_buffer_inplace(buffer_.data(), buffer_.size(), options, pugi::encoding_utf8);
   if (!result) {
     size_t offset = result.offset < 0 ? 0 : static_cast<size_t>(result.offset);
     // A mismatched end tag is reported at its name; point at its '<' as for any element.
     offset = std::min(offset, text_.size());
     if (result.status == pugi::status_end_element_mismatch) {
       size_t lt = text_.rfind("</", offset);
-      if (lt != std::string::npos && offset - lt <= 2 + 256) offset = lt;
+      if (lt != std::string_view::npos && offset - lt <= 2 + 256) offset = lt;
     }
     out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(offset),
               std::string("malformed XML: ") + result.description());
@@ -126,28 +142,10 @@ SourcePos XmlSource::pos(pugi::xml_node node) const {
 
 SourcePos XmlSource::pos(pugi::xml_node node, pugi::xml_attribute attr) const {
   if (!node || !attr || !lines_) return pos(node);
-  ptrdiff_t offset = node.offset_debug();
-  if (offset < 0) return pos(node);
-  size_t i = static_cast<size_t>(offset);
-  const size_t n = text_.size();
-  while (i < n && !isSpace(text_[i]) && text_[i] != '>' && text_[i] != '/') ++i;  // element name
-  std::string_view want = attr.name();
-  while (i < n) {
-    while (i < n && isSpace(text_[i])) ++i;
-    if (i >= n || text_[i] == '>' || text_[i] == '/') break;
-    size_t name_start = i;
-    while (i < n && text_[i] != '=' && !isSpace(text_[i]) && text_[i] != '>') ++i;
-    std::string_view name(text_.data() + name_start, i - name_start);
-    if (name == want) return lines_->at(name_start);
-    while (i < n && isSpace(text_[i])) ++i;
-    if (i < n && text_[i] == '=') ++i;
-    while (i < n && isSpace(text_[i])) ++i;
-    if (i < n && (text_[i] == '"' || text_[i] == '\'')) {
-      char q = text_[i++];
-      while (i < n && text_[i] != q) ++i;
-      if (i < n) ++i;
-    }
-  }
+  // Parsed in place: the attribute's name points into buffer_, at its offset in the source.
+  const char* name = attr.name();
+  if (name >= buffer_.data() && name < buffer_.data() + buffer_.size())
+    return lines_->at(static_cast<size_t>(name - buffer_.data()));
   return pos(node);
 }
 

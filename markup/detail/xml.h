@@ -29,7 +29,8 @@ class LineIndex {
   std::vector<size_t> starts_;
 };
 
-// A loaded document. Keeps its own copy of the bytes so positions can be recovered.
+// A loaded document. pugixml parses one private copy in place; positions are recovered from
+// the caller's bytes, which must outlive the XmlSource (readDocument keeps both on its stack).
 class XmlSource {
  public:
   // Returns false (and reports PARSING_FAILURE errors) when the bytes are not a well-formed,
@@ -48,7 +49,8 @@ class XmlSource {
   SourcePos posOfOffset(size_t offset) const { return lines_->at(offset); }
 
  private:
-  std::string text_;
+  std::string_view text_;  // the caller's bytes, untouched
+  std::string buffer_;     // pugixml's in-place copy
   std::string file_;
   pugi::xml_document doc_;
   std::optional<LineIndex> lines_;

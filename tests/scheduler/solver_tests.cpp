@@ -226,3 +226,24 @@ TEST_CASE("textModelCountsSyllablesAndPauses") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("scheduler") {
+
+TEST_CASE("longChainOfReferencesIsSolvedExactly") {
+  // 5000 beats, each starting 0.1 s after the previous one ends. Settles in one pass of the
+  // index-ordered relaxation (a FIFO queue needed one pass per link).
+  markup::Block b;
+  const int n = 5000;
+  for (int i = 0; i < n; ++i) {
+    auto g = behavior("g" + std::to_string(i), markup::BehaviorType::Gesture, "BEAT");
+    if (i > 0) bind(g, "start", ref("g" + std::to_string(i - 1), "end", 0.1));
+    b.behaviors.push_back(g);
+  }
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  double len = s.at("g0", "end") - s.at("g0", "start");
+  CHECK(len > 0);
+  CHECK(s.at("g4999", "start") == doctest::Approx((n - 1) * (len + 0.1)));
+}
+
+}  // TEST_SUITE
