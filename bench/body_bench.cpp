@@ -621,6 +621,21 @@ void BM_Morph16(benchmark::State& state) {
 }
 BENCHMARK(BM_Morph16)->Arg(3000);
 
+// The same targets quantised to int16 once (QuantizedMorphTargets), the runtime representation.
+void BM_Morph16Int16(benchmark::State& state) {
+  MorphSetup m(static_cast<std::size_t>(state.range(0)));
+  QuantizedMorphTargets q;
+  if (!quantizeMorphTargets(m.views, m.base.size(), q)) state.SkipWithError("quantize failed");
+  QuantizedMorphJob job{&q, m.base, m.base_n, m.weights, m.out, m.out_n};
+  for (auto _ : state) {
+    job.run();
+    benchmark::DoNotOptimize(m.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_Morph16Int16)->Arg(3000);
+
 // One pass over the output per target, with a weight branch per target.
 void BM_Morph16_Naive(benchmark::State& state) {
   MorphSetup m(static_cast<std::size_t>(state.range(0)));

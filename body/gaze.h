@@ -20,9 +20,10 @@ struct GazeJoint {
 
 // The chain runs from the lowest joint to the highest (e.g. spine, chest, neck, head), each a
 // descendant of the previous. The aim origin and axis belong to the last chain joint (a point
-// between the eyes, the face's forward axis). Each joint turns by weight01 of the rotation that
-// would still aim the origin's axis at the target; the last joint should have weight 1 for the
-// head to face the target. Then each eye (optional, descendants of the last chain joint) is
+// between the eyes, the face's forward axis). Each joint turns about its pivot by weight01 of the
+// rotation that would still aim the origin's axis at the target (solved exactly for the offset
+// origin; the share is a normalised lerp from the identity, exact at 0, 0.5 and 1, as in ozz's
+// IKAimJob); the last joint should have weight 1 for the head to face the target. Then each eye (optional, descendants of the last chain joint) is
 // turned fully (its own weight01 and max_angle_rad apply) so that its eye_forward_local axis
 // points at the target.
 // Reads model-space transforms of the current pose (LocalToModelJob) and writes the chain's and

@@ -140,66 +140,124 @@ inline void storeSoa(float* dst, __m128 x, __m128 y, __m128 z) {
   _mm_storeu_ps(dst + 8, c);
 }
 
+// Weights of influence k for the 4 vertices of a group (weights are vertex-major, N per vertex).
+template <int N>
+inline void loadGroupWeights(const float* jw, __m128* out) {
+  if constexpr (N == 4) {
+    __m128 a = _mm_loadu_ps(jw), b = _mm_loadu_ps(jw + 4), c = _mm_loadu_ps(jw + 8), d = _mm_loadu_ps(jw + 12);
+    _MM_TRANSPOSE4_PS(a, b, c, d);
+    out[0] = a; out[1] = b; out[2] = c; out[3] = d;
+  } else {
+    for (int k = 0; k < N; ++k) out[k] = _mm_setr_ps(jw[k], jw[N + k], jw[2 * N + k], jw[3 * N + k]);
+  }
+}
+
+// Four vertices per group, one per lane. The blended dual quaternion (r, d) is not normalised:
+// a point maps to p + s r x (r x p + rw p) + s (rw d - dw r + r x d) with s = 2 / |r|^2, which is
+// the rigid transform of (r, d) / |r| (one division per group, no square root).
+// The work runs in two loops over batches of groups (blend into a small L1 buffer, then
+// transform): each loop body is short enough for the out-of-order window to overlap several
+// groups, where one long body (gather, transpose, blend, divide, transform) ran one group at a time.
+struct DqsGroup {
+  __m128 r[4], d[4], s;
+};
+
+template <int N>
+inline void dqsBlendGroup(const float* dqs, const std::uint16_t* ji, const float* jw, DqsGroup& out) {
+  const __m128 sign_bit = _mm_set1_ps(-0.0f);
+  const __m128 zero = _mm_setzero_ps();
+  __m128 wks[N];
+  loadGroupWeights<N>(jw, wks);
+  // Real parts first (they decide the signs, relative to the first influence), then the dual
+  // parts with the signed weights: the live registers stay within the 16 of SSE2.
+  __m128 rx, ry, rz, rw, fx, fy, fz, fw;
+  {
+    fx = _mm_loadu_ps(dqs + std::size_t{ji[0]} * 8);
+    fy = _mm_loadu_ps(dqs + std::size_t{ji[N]} * 8);
+    fz = _mm_loadu_ps(dqs + std::size_t{ji[2 * N]} * 8);
+    fw = _mm_loadu_ps(dqs + std::size_t{ji[3 * N]} * 8);
+    _MM_TRANSPOSE4_PS(fx, fy, fz, fw);
+    rx = _mm_mul_ps(fx, wks[0]); ry = _mm_mul_ps(fy, wks[0]); rz = _mm_mul_ps(fz, wks[0]); rw = _mm_mul_ps(fw, wks[0]);
+  }
+  for (int k = 1; k < N; ++k) {
+    __m128 ax = _mm_loadu_ps(dqs + std::size_t{ji[k]} * 8);
+    __m128 ay = _mm_loadu_ps(dqs + std::size_t{ji[N + k]} * 8);
+    __m128 az = _mm_loadu_ps(dqs + std::size_t{ji[2 * N + k]} * 8);
+    __m128 aw = _mm_loadu_ps(dqs + std::size_t{ji[3 * N + k]} * 8);
+    _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+    const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ax, fx), _mm_mul_ps(ay, fy)),
+                                  _mm_add_ps(_mm_mul_ps(az, fz), _mm_mul_ps(aw, fw)));
+    const __m128 wk = _mm_xor_ps(wks[k], _mm_and_ps(_mm_cmplt_ps(dot, zero), sign_bit));
+    wks[k] = wk;
+    rx = madd(ax, wk, rx); ry = madd(ay, wk, ry); rz = madd(az, wk, rz); rw = madd(aw, wk, rw);
+  }
+  __m128 dx = zero, dy = zero, dz = zero, dw = zero;
+  for (int k = 0; k < N; ++k) {
+    __m128 bx = _mm_loadu_ps(dqs + std::size_t{ji[k]} * 8 + 4);
+    __m128 by = _mm_loadu_ps(dqs + std::size_t{ji[N + k]} * 8 + 4);
+    __m128 bz = _mm_loadu_ps(dqs + std::size_t{ji[2 * N + k]} * 8 + 4);
+    __m128 bw = _mm_loadu_ps(dqs + std::size_t{ji[3 * N + k]} * 8 + 4);
+    _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+    const __m128 wk = wks[k];
+    dx = madd(bx, wk, dx); dy = madd(by, wk, dy); dz = madd(bz, wk, dz); dw = madd(bw, wk, dw);
+  }
+  // s = 2 / |r|^2, guarded against zero (the result stays finite).
+  const __m128 len2 = _mm_max_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(rx, rx), _mm_mul_ps(ry, ry)),
+                                            _mm_add_ps(_mm_mul_ps(rz, rz), _mm_mul_ps(rw, rw))),
+                                 _mm_set1_ps(1e-30f));
+  out.s = _mm_div_ps(_mm_set1_ps(2.0f), len2);
+  out.r[0] = rx; out.r[1] = ry; out.r[2] = rz; out.r[3] = rw;
+  out.d[0] = dx; out.d[1] = dy; out.d[2] = dz; out.d[3] = dw;
+}
+
+template <bool kNormals>
+inline void dqsTransformGroup(const DqsGroup& q, const float* pos, const float* nrm, float* opos,
+                              float* onrm) {
+  const __m128 rx = q.r[0], ry = q.r[1], rz = q.r[2], rw = q.r[3];
+  const __m128 dx = q.d[0], dy = q.d[1], dz = q.d[2], dw = q.d[3];
+  const __m128 s = q.s;
+  // Translation: s (rw d - dw r + r x d).
+  const __m128 tx = _mm_mul_ps(s, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dx), _mm_mul_ps(dw, rx)),
+                                             _mm_sub_ps(_mm_mul_ps(ry, dz), _mm_mul_ps(rz, dy))));
+  const __m128 ty = _mm_mul_ps(s, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dy), _mm_mul_ps(dw, ry)),
+                                             _mm_sub_ps(_mm_mul_ps(rz, dx), _mm_mul_ps(rx, dz))));
+  const __m128 tz = _mm_mul_ps(s, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dz), _mm_mul_ps(dw, rz)),
+                                             _mm_sub_ps(_mm_mul_ps(rx, dy), _mm_mul_ps(ry, dx))));
+  // v' = v + s r x (r x v + rw v).
+  auto rotate = [&](__m128 vx, __m128 vy, __m128 vz, __m128& ox, __m128& oy, __m128& oz) {
+    const __m128 cx = madd(rw, vx, _mm_sub_ps(_mm_mul_ps(ry, vz), _mm_mul_ps(rz, vy)));
+    const __m128 cy = madd(rw, vy, _mm_sub_ps(_mm_mul_ps(rz, vx), _mm_mul_ps(rx, vz)));
+    const __m128 cz = madd(rw, vz, _mm_sub_ps(_mm_mul_ps(rx, vy), _mm_mul_ps(ry, vx)));
+    ox = madd(s, _mm_sub_ps(_mm_mul_ps(ry, cz), _mm_mul_ps(rz, cy)), vx);
+    oy = madd(s, _mm_sub_ps(_mm_mul_ps(rz, cx), _mm_mul_ps(rx, cz)), vy);
+    oz = madd(s, _mm_sub_ps(_mm_mul_ps(rx, cy), _mm_mul_ps(ry, cx)), vz);
+  };
+  __m128 px, py, pz, ox, oy, oz;
+  loadSoa(pos, px, py, pz);
+  rotate(px, py, pz, ox, oy, oz);
+  storeSoa(opos, _mm_add_ps(ox, tx), _mm_add_ps(oy, ty), _mm_add_ps(oz, tz));
+  if constexpr (kNormals) {
+    loadSoa(nrm, px, py, pz);
+    rotate(px, py, pz, ox, oy, oz);
+    storeSoa(onrm, ox, oy, oz);
+  }
+}
+
 template <int N, bool kNormals>
 void dqsKernel(const float* dqs, const std::uint16_t* idx, const float* w, const float* pos,
                const float* nrm, float* opos, float* onrm, std::size_t groups) {
-  const __m128 sign_bit = _mm_set1_ps(-0.0f);
-  const __m128 zero = _mm_setzero_ps();
-  for (std::size_t g = 0; g < groups; ++g) {
-    const std::uint16_t* ji = idx + g * 4 * N;
-    const float* jw = w + g * 4 * N;
-    __m128 rx = zero, ry = zero, rz = zero, rw = zero, dx = zero, dy = zero, dz = zero, dw = zero;
-    __m128 fx = zero, fy = zero, fz = zero, fw = zero;  // first influence's real part
-    for (int k = 0; k < N; ++k) {
-      const float* q0 = dqs + std::size_t{ji[k]} * 8;
-      const float* q1 = dqs + std::size_t{ji[N + k]} * 8;
-      const float* q2 = dqs + std::size_t{ji[2 * N + k]} * 8;
-      const float* q3 = dqs + std::size_t{ji[3 * N + k]} * 8;
-      __m128 ax = _mm_loadu_ps(q0), ay = _mm_loadu_ps(q1), az = _mm_loadu_ps(q2), aw = _mm_loadu_ps(q3);
-      _MM_TRANSPOSE4_PS(ax, ay, az, aw);
-      __m128 bx = _mm_loadu_ps(q0 + 4), by = _mm_loadu_ps(q1 + 4), bz = _mm_loadu_ps(q2 + 4), bw = _mm_loadu_ps(q3 + 4);
-      _MM_TRANSPOSE4_PS(bx, by, bz, bw);
-      __m128 wk = _mm_setr_ps(jw[k], jw[N + k], jw[2 * N + k], jw[3 * N + k]);
-      if (k == 0) {
-        fx = ax; fy = ay; fz = az; fw = aw;
-      } else {
-        const __m128 dot = madd(ax, fx, madd(ay, fy, madd(az, fz, _mm_mul_ps(aw, fw))));
-        wk = _mm_xor_ps(wk, _mm_and_ps(_mm_cmplt_ps(dot, zero), sign_bit));
-      }
-      rx = madd(ax, wk, rx); ry = madd(ay, wk, ry); rz = madd(az, wk, rz); rw = madd(aw, wk, rw);
-      dx = madd(bx, wk, dx); dy = madd(by, wk, dy); dz = madd(bz, wk, dz); dw = madd(bw, wk, dw);
+  constexpr std::size_t kBatch = 8;  // groups per batch: 32 vertices, 2.3 KB of blended values
+  DqsGroup batch[kBatch];
+  for (std::size_t g0 = 0; g0 < groups; g0 += kBatch) {
+    const std::size_t count = groups - g0 < kBatch ? groups - g0 : kBatch;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t g = g0 + i;
+      dqsBlendGroup<N>(dqs, idx + g * 4 * N, w + g * 4 * N, batch[i]);
     }
-    // Normalise by |real| (guarded against zero: the result stays finite).
-    const __m128 len2 = _mm_max_ps(madd(rx, rx, madd(ry, ry, madd(rz, rz, _mm_mul_ps(rw, rw)))),
-                                   _mm_set1_ps(1e-30f));
-    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(len2));
-    rx = _mm_mul_ps(rx, inv); ry = _mm_mul_ps(ry, inv); rz = _mm_mul_ps(rz, inv); rw = _mm_mul_ps(rw, inv);
-    dx = _mm_mul_ps(dx, inv); dy = _mm_mul_ps(dy, inv); dz = _mm_mul_ps(dz, inv); dw = _mm_mul_ps(dw, inv);
-    const __m128 two = _mm_set1_ps(2.0f);
-    // Translation: 2 (rw d - dw r + r x d).
-    const __m128 tx = _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dx), _mm_mul_ps(dw, rx)),
-                                                 _mm_sub_ps(_mm_mul_ps(ry, dz), _mm_mul_ps(rz, dy))));
-    const __m128 ty = _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dy), _mm_mul_ps(dw, ry)),
-                                                 _mm_sub_ps(_mm_mul_ps(rz, dx), _mm_mul_ps(rx, dz))));
-    const __m128 tz = _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dz), _mm_mul_ps(dw, rz)),
-                                                 _mm_sub_ps(_mm_mul_ps(rx, dy), _mm_mul_ps(ry, dx))));
-    // v' = v + 2 r x (r x v + rw v).
-    auto rotate = [&](__m128 vx, __m128 vy, __m128 vz, __m128& ox, __m128& oy, __m128& oz) {
-      const __m128 cx = madd(rw, vx, _mm_sub_ps(_mm_mul_ps(ry, vz), _mm_mul_ps(rz, vy)));
-      const __m128 cy = madd(rw, vy, _mm_sub_ps(_mm_mul_ps(rz, vx), _mm_mul_ps(rx, vz)));
-      const __m128 cz = madd(rw, vz, _mm_sub_ps(_mm_mul_ps(rx, vy), _mm_mul_ps(ry, vx)));
-      ox = madd(two, _mm_sub_ps(_mm_mul_ps(ry, cz), _mm_mul_ps(rz, cy)), vx);
-      oy = madd(two, _mm_sub_ps(_mm_mul_ps(rz, cx), _mm_mul_ps(rx, cz)), vy);
-      oz = madd(two, _mm_sub_ps(_mm_mul_ps(rx, cy), _mm_mul_ps(ry, cx)), vz);
-    };
-    __m128 px, py, pz, ox, oy, oz;
-    loadSoa(pos + g * 12, px, py, pz);
-    rotate(px, py, pz, ox, oy, oz);
-    storeSoa(opos + g * 12, _mm_add_ps(ox, tx), _mm_add_ps(oy, ty), _mm_add_ps(oz, tz));
-    if constexpr (kNormals) {
-      loadSoa(nrm + g * 12, px, py, pz);
-      rotate(px, py, pz, ox, oy, oz);
-      storeSoa(onrm + g * 12, ox, oy, oz);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t g = g0 + i;
+      dqsTransformGroup<kNormals>(batch[i], pos + g * 12, kNormals ? nrm + g * 12 : nullptr,
+                                  opos + g * 12, kNormals ? onrm + g * 12 : nullptr);
     }
   }
 }

@@ -41,7 +41,9 @@ struct SkinningJob {
 };
 
 // Dual quaternion skinning (Kavan et al. 2008): same inputs with unit dual quaternions per joint
-// (DualQuat::fromMatrix of each skinning matrix; scale is not supported by DQS).
+// (DualQuat::fromMatrix of each skinning matrix; scale is not supported by DQS). The blend is
+// applied as the rigid transform of blend / |blend.real| (signs relative to the first influence),
+// without normalising it first: one division per four vertices.
 struct DqSkinningJob {
   int influences = 4;
   std::span<const DualQuat> joint_dual_quats;

@@ -161,4 +161,71 @@ TEST_CASE("morphAddsWeightedDenseAndSparseDeltas") {
   CHECK_FALSE(MorphJob{base, base_n, bad, one, out, out_n}.validate());
 }
 
+TEST_CASE("quantisedMorphTargetsStayWithinATenthOfAMillimetreOfFloat") {
+  // 16 dense targets, deltas up to 0.2 m (positions) and 1 (normals), weights in [0, 1]: the
+  // bound documented in morph.h.
+  const std::size_t n = 1001;  // not a multiple of the SIMD chunk: exercises the tail
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<glm::vec3> base(n), base_n(n);
+  for (auto& p : base) p = {u(rng), u(rng), u(rng)};
+  for (auto& p : base_n) p = glm::normalize(glm::vec3(u(rng), u(rng), 2.0f));
+  std::vector<std::vector<glm::vec3>> dp(16), dn(16);
+  std::vector<MorphTargetView> views;
+  std::vector<float> weights;
+  for (int t = 0; t < 16; ++t) {
+    const float range = t == 3 ? 0.0f : 0.2f / static_cast<float>(1 + t % 4);  // one all-zero target
+    for (std::size_t v = 0; v < n; ++v) {
+      dp[t].push_back(glm::vec3(u(rng), u(rng), u(rng)) * range);
+      dn[t].push_back(glm::vec3(u(rng), u(rng), u(rng)));
+    }
+    views.push_back({{}, dp[t], dn[t]});
+    weights.push_back(t == 5 ? 0.0f : std::fabs(u(rng)));
+  }
+  weights[0] = 1.0f;
+  QuantizedMorphTargets q;
+  REQUIRE(quantizeMorphTargets(views, n, q));
+  CHECK(q.positions.size() == 8 * n * 3 * 2);  // half the bytes of the float deltas
+  std::vector<glm::vec3> ref(n), ref_n(n), out(n), out_n(n);
+  REQUIRE(MorphJob{base, base_n, views, weights, ref, ref_n}.run());
+  REQUIRE(QuantizedMorphJob{&q, base, base_n, weights, out, out_n}.run());
+  float worst = 0.0f, worst_n = 0.0f;
+  for (std::size_t v = 0; v < n; ++v) {
+    for (int c = 0; c < 3; ++c) {
+      worst = std::max(worst, std::fabs(out[v][c] - ref[v][c]));
+      worst_n = std::max(worst_n, std::fabs(out_n[v][c] - ref_n[v][c]));
+    }
+  }
+  MESSAGE("quantised morph error: positions ", worst, " m, normals ", worst_n);
+  CHECK(worst < 1e-4f);
+  CHECK(worst_n < 1e-3f);
+  // An odd target count pairs the last target with nothing.
+  std::vector<float> w15(weights.begin(), weights.begin() + 15);
+  REQUIRE(quantizeMorphTargets(std::span(views).first(15), n, q));
+  REQUIRE(MorphJob{base, base_n, std::span(views).first(15), w15, ref, ref_n}.run());
+  REQUIRE(QuantizedMorphJob{&q, base, base_n, w15, out, out_n}.run());
+  for (std::size_t v = 0; v < n; ++v) CHECK(glm::length(out[v] - ref[v]) < 1e-4f);
+}
+
+TEST_CASE("quantisedMorphRejectsSparseTargetsAndBadSizes") {
+  const std::vector<glm::vec3> base(4), d(4, glm::vec3(0.01f)), two(2, glm::vec3(0.01f));
+  const std::vector<std::uint32_t> idx = {0, 1};
+  QuantizedMorphTargets q;
+  const MorphTargetView sparse[] = {{idx, two, {}}};
+  CHECK_FALSE(quantizeMorphTargets(sparse, 4, q));
+  const MorphTargetView short_target[] = {{{}, two, {}}};
+  CHECK_FALSE(quantizeMorphTargets(short_target, 4, q));
+  const MorphTargetView mixed[] = {{{}, d, d}, {{}, d, {}}};  // normals on one target only
+  CHECK_FALSE(quantizeMorphTargets(mixed, 4, q));
+  const MorphTargetView ok[] = {{{}, d, {}}};
+  REQUIRE(quantizeMorphTargets(ok, 4, q));
+  std::vector<glm::vec3> out(4);
+  const float one[] = {1.0f}, two_w[] = {1.0f, 1.0f};
+  CHECK(QuantizedMorphJob{&q, base, {}, one, out, {}}.validate());
+  CHECK_FALSE(QuantizedMorphJob{&q, base, {}, two_w, out, {}}.validate());
+  CHECK_FALSE(QuantizedMorphJob{nullptr, base, {}, one, out, {}}.validate());
+  REQUIRE(QuantizedMorphJob{&q, base, {}, one, out, {}}.run());
+  CHECK(glm::length(out[2] - glm::vec3(0.01f)) < 1e-6f);
+}
+
 }  // TEST_SUITE
