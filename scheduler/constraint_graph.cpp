@@ -18,6 +18,7 @@ void ConstraintGraph::reset() {
   nodes_ = 0;
   work_ = 0;
   edges_.clear();
+  to_start_.clear();
   dist_.clear();
   pred_edge_.clear();
   cycle_owners_.clear();
@@ -26,12 +27,14 @@ void ConstraintGraph::reset() {
 
 int ConstraintGraph::addNode() {
   if (static_cast<size_t>(nodes_) == out_.size()) out_.emplace_back();
+  to_start_.push_back(kUnset);
   return nodes_++;
 }
 
 int ConstraintGraph::addEdge(int from, int to, double weight_s, int owner) {
   edges_.push_back({from, to, weight_s, owner});
   out_[static_cast<size_t>(from)].push_back(static_cast<int>(edges_.size()) - 1);
+  if (to == 0 && from != 0) to_start_[static_cast<size_t>(from)] = std::max(to_start_[static_cast<size_t>(from)], weight_s);
   return static_cast<int>(edges_.size()) - 1;
 }
 
@@ -42,9 +45,16 @@ void ConstraintGraph::addEquality(int a, int b, double offset_s, int owner) {
 
 void ConstraintGraph::removeEdgesFrom(int first_edge) {
   // Edges are removed newest first, so each is the last of its node's list.
+  bool pins_changed = false;
   while (static_cast<int>(edges_.size()) > first_edge) {
+    pins_changed = pins_changed || edges_.back().to == 0;
     out_[static_cast<size_t>(edges_.back().from)].pop_back();
     edges_.pop_back();
+  }
+  if (pins_changed) {
+    std::fill(to_start_.begin(), to_start_.end(), kUnset);
+    for (const Edge& e : edges_)
+      if (e.to == 0 && e.from != 0) to_start_[e.from] = std::max(to_start_[e.from], e.weight);
   }
 }
 
@@ -131,7 +141,7 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         pred_edge_[e.to] = ei;
         int count = ++relax_count_[e.to];
         bool suspicious = count >= 4 && (count & (count - 1)) == 0;
-        if ((e.to == 0 && cand > kEps) || (suspicious && predecessorsLoop(e.to))) {
+        if ((e.to == 0 && cand > kEps) || cand + to_start_[e.to] > kEps || (suspicious && predecessorsLoop(e.to))) {
           if (want_cycle) extractCycle(e.to);
           return false;
         }

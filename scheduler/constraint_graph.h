@@ -62,6 +62,9 @@ class ConstraintGraph {
   int nodes_ = 0;
   uint64_t work_ = 0;
   std::vector<Edge> edges_;
+  // Per node, the largest weight of an edge back to node 0 (a point pinned to the block
+  // start): raising the node past -weight makes the system infeasible at once.
+  std::vector<double> to_start_;
   std::vector<std::vector<int>> out_;  // outgoing edge indices per node, in insertion order
   std::vector<double> dist_;
   std::vector<int> pred_edge_, relax_count_, queue_, next_pass_;
