@@ -3,6 +3,8 @@
 #include "character/character_report.h"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
@@ -50,9 +52,11 @@ CharacterReport makeReport(const Character& c) {
       r.missing.push_back(name);
     }
   }
+  // A set, not a search of r.morphs: hostile files have tens of thousands of targets.
+  std::unordered_set<std::string_view> seen;
   for (const Mesh& m : c.meshes) {
     for (const std::string& t : m.target_names) {
-      if (std::find(r.morphs.begin(), r.morphs.end(), t) == r.morphs.end()) r.morphs.push_back(t);
+      if (seen.insert(t).second) r.morphs.push_back(t);
     }
   }
   const FaceBinding fb = bindFace(c);

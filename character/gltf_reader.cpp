@@ -3,6 +3,7 @@
 
 #include "character/gltf_reader.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -64,6 +65,77 @@ Status sniff(std::span<const uint8_t> bytes, bool& out_binary) {
     return CharacterError{ErrorCode::NotGltf, "not a glTF file (no GLB header and no JSON object)"};
   }
   return Ok{};
+}
+
+// tinygltf turns extras and extensions into Values recursively (ParseJsonAsValue), so a deeply
+// nested document overflows the stack inside it. glTF itself needs a dozen levels; VRM a few more.
+constexpr int kMaxJsonDepth = 128;
+
+// Nesting depth of the JSON text (brackets outside strings), stopping once it passes the limit.
+Status checkJsonDepth(std::span<const uint8_t> json) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    const uint8_t ch = json[i];
+    if (in_string) {
+      if (ch == '\\') {
+        ++i;
+      } else if (ch == '"') {
+        in_string = false;
+      }
+    } else if (ch == '"') {
+      in_string = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxJsonDepth) {
+        return CharacterError{ErrorCode::Unsupported, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                                          " levels (at byte " + std::to_string(i) + ")"};
+      }
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
+  return Ok{};
+}
+
+// The JSON part of a file that sniff() accepted.
+std::span<const uint8_t> jsonPart(std::span<const uint8_t> bytes, bool binary) {
+  if (!binary) return bytes;
+  return bytes.subspan(20, readU32(bytes.data() + 12));
+}
+
+// Elements the conversion will decode (accessor count x components, summed over every use), so
+// that a small file cannot make it decode without bound: accessors without a bufferView are
+// zeros of any count, and one accessor may be shared by any number of primitives.
+constexpr uint64_t kDecodeFloor = uint64_t{1} << 24;  // elements always allowed (64 MB as floats)
+constexpr uint64_t kDecodePerByte = 4;                 // plus this many per input byte
+
+Status checkDecodeBudget(const tinygltf::Model& model, size_t input_bytes) {
+  const uint64_t budget = kDecodeFloor + kDecodePerByte * static_cast<uint64_t>(input_bytes);
+  uint64_t total = 0;
+  const auto add = [&](int accessor, uint64_t components) {
+    if (accessor >= 0 && static_cast<size_t>(accessor) < model.accessors.size()) {
+      total += std::min<uint64_t>(model.accessors[static_cast<size_t>(accessor)].count, budget + 1) * components;
+    }
+    return total <= budget;
+  };
+  bool ok = true;
+  for (const tinygltf::Skin& skin : model.skins) ok = ok && add(skin.inverseBindMatrices, 16);
+  for (const tinygltf::Mesh& mesh : model.meshes) {
+    for (const tinygltf::Primitive& p : mesh.primitives) {
+      for (const auto& [name, accessor] : p.attributes) {
+        ok = ok && add(accessor, name == "POSITION" || name == "NORMAL" ? 3 : 4);
+      }
+      ok = ok && add(p.indices, 1);
+      for (const auto& target : p.targets) {
+        for (const auto& [name, accessor] : target) ok = ok && add(accessor, 3);
+      }
+      if (!ok) break;
+    }
+    if (!ok) break;
+  }
+  if (ok) return Ok{};
+  return CharacterError{ErrorCode::Unsupported, "the file's accessors would decode to more than " +
+                                                    std::to_string(budget) + " values"};
 }
 
 // Images are never decoded: Anima does not use textures, and decoders are attack surface.
@@ -256,11 +328,15 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
   return it == p.attributes.end() ? -2 : it->second;
 }
 
-// Smallest joint count of the skins this mesh is drawn with (SIZE_MAX when never skinned).
-size_t jointLimit(const Character& c, int mesh) {
-  size_t limit = SIZE_MAX;
+// Per mesh, the smallest joint count of the skins it is drawn with (SIZE_MAX when never skinned).
+// One pass over the joints: a per-mesh search would be quadratic on files with many meshes.
+std::vector<size_t> jointLimits(const Character& c, size_t mesh_count) {
+  std::vector<size_t> limit(mesh_count, SIZE_MAX);
   for (const Joint& j : c.joints) {
-    if (j.mesh == mesh && j.skin >= 0) limit = std::min(limit, c.skins[static_cast<size_t>(j.skin)].joints.size());
+    if (j.mesh >= 0 && static_cast<size_t>(j.mesh) < mesh_count && j.skin >= 0) {
+      size_t& l = limit[static_cast<size_t>(j.mesh)];
+      l = std::min(l, c.skins[static_cast<size_t>(j.skin)].joints.size());
+    }
   }
   return limit;
 }
@@ -337,13 +413,14 @@ Status buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& s
 }
 
 Status buildMeshes(const tinygltf::Model& model, Character& c) {
+  const std::vector<size_t> limits = jointLimits(c, model.meshes.size());
   for (size_t m = 0; m < model.meshes.size(); ++m) {
     const tinygltf::Mesh& src = model.meshes[m];
     Mesh mesh;
     mesh.name = src.name;
     const std::string what = "mesh " + std::to_string(m) + (src.name.empty() ? "" : " '" + src.name + "'");
     const size_t targets = src.primitives.empty() ? 0 : src.primitives[0].targets.size();
-    const size_t limit = jointLimit(c, static_cast<int>(m));
+    const size_t limit = limits[m];
     for (size_t p = 0; p < src.primitives.size(); ++p) {
       Primitive prim;
       if (Status st = buildPrimitive(model, src.primitives[p], what + " primitive " + std::to_string(p), limit, targets, prim);
@@ -383,9 +460,10 @@ void buildMaterials(const tinygltf::Model& model, Character& c) {
   }
 }
 
-Result<Character> convert(const tinygltf::Model& model) {
+Result<Character> convert(const tinygltf::Model& model, size_t input_bytes) {
   Character c;
   if (Status st = checkRequiredExtensions(model); !st) return st.error();
+  if (Status st = checkDecodeBudget(model, input_bytes); !st) return st.error();
   if (Status st = buildJoints(model, c); !st) return st.error();
   if (Status st = buildSkins(model, c); !st) return st.error();
   buildMaterials(model, c);
@@ -400,6 +478,7 @@ Result<Character> loadCharacterFromMemory(std::span<const uint8_t> bytes, const 
   bool binary = false;
   if (Status st = sniff(bytes, binary); !st) return st.error();
   if (bytes.size() > 0xFFFFFFFFu) return CharacterError{ErrorCode::Unsupported, "file larger than 4 GiB"};
+  if (Status st = checkJsonDepth(jsonPart(bytes, binary)); !st) return st.error();
   try {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skipImage, nullptr);
@@ -414,7 +493,7 @@ Result<Character> loadCharacterFromMemory(std::span<const uint8_t> bytes, const 
     if (!ok) {
       return CharacterError{ErrorCode::ParseFailed, err.empty() ? "tinygltf could not read the file" : trimmed(err)};
     }
-    return convert(model);
+    return convert(model, bytes.size());
   } catch (const std::exception& e) {
     return CharacterError{ErrorCode::ParseFailed, std::string("tinygltf: ") + e.what()};
   } catch (...) {

@@ -3,6 +3,9 @@
 
 #include <doctest/doctest.h>
 
+#include <chrono>
+#include <string>
+
 #include "character/character_report.h"
 #include "character/gltf_reader.h"
 #include "test_util.h"
@@ -261,6 +264,105 @@ TEST_CASE("vrmExtensionsAndExtrasOfTheWrongShapeAreIgnoredNotFatal") {
       CHECK(r.value().meshes[0].target_names[0] == "target0");
     }
   }
+}
+
+}  // TEST_SUITE
+
+// Regressions from fuzz_gltf and hand-made hostile files (fuzz/fuzz_gltf.cpp).
+TEST_SUITE("character") {
+
+namespace {
+
+std::vector<uint8_t> glbOf(const std::string& json) {
+  std::string js = json;
+  while (js.size() % 4 != 0) js.push_back(' ');
+  std::vector<uint8_t> out;
+  const uint32_t header[5] = {0x46546C67u, 2u, static_cast<uint32_t>(20 + js.size()), static_cast<uint32_t>(js.size()),
+                              0x4E4F534Au};
+  append(out, header, 5);
+  out.insert(out.end(), js.begin(), js.end());
+  return out;
+}
+
+double secondsToLoad(const std::vector<uint8_t>& bytes, bool& out_ok, size_t& out_morphs) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = loadCharacterFromMemory(bytes);
+  out_ok = r.ok();
+  out_morphs = r.ok() ? makeReport(r.value()).morphs.size() : 0;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TEST_CASE("deeplyNestedJsonIsRefusedBeforeTinygltfRecursesIntoIt") {
+  // tinygltf 2.7 converts extras / extensions recursively: 100,000 levels overflowed its stack.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string text = R"({"asset":{"version":"2.0"},"extras":)" + deep + "}";
+  CHECK(loadError(std::vector<uint8_t>(text.begin(), text.end())) == ErrorCode::Unsupported);
+  CHECK(loadError(glbOf(text)) == ErrorCode::Unsupported);
+  const std::string ext = R"({"asset":{"version":"2.0"},"extensions":{"X":)" + std::string(5000, '{') ;
+  CHECK_FALSE(loadCharacterFromMemory(std::vector<uint8_t>(ext.begin(), ext.end())).ok());
+  // Moderate nesting, and brackets inside strings (escaped quotes too), are fine.
+  auto j = tinySkinnedGltf();
+  nlohmann::json nested = 1;
+  for (int i = 0; i < 60; ++i) nested = nlohmann::json::array({nested});
+  j["meshes"][0]["extras"]["deep"] = nested;
+  j["nodes"][0]["extras"] = {{"note", "\"[[[[" + std::string(1000, '{') + "\\"}};
+  const auto r = loadCharacterFromMemory(bytesOf(j));
+  CHECK_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+}
+
+TEST_CASE("accessorsWithoutABufferViewCannotAskForUnboundedMemory") {
+  // Zero-filled accessors of any count: 2^28 - 1 VEC3 positions (3 GB) and MAT4 inverse bind
+  // matrices (16 GB) ran out of memory.
+  auto j = tinySkinnedGltf();
+  j["accessors"][0] = {{"componentType", 5126}, {"count", 268435455}, {"type", "VEC3"}};
+  CHECK(loadError(bytesOf(j)) == ErrorCode::Unsupported);
+  auto k = tinySkinnedGltf();
+  k["accessors"][3] = {{"componentType", 5126}, {"count", 268435455}, {"type", "MAT4"}};
+  CHECK(loadError(bytesOf(k)) == ErrorCode::Unsupported);
+}
+
+TEST_CASE("anAccessorSharedByManyPrimitivesIsDecodedWithinABudget") {
+  // One 200,000-vertex accessor used by 300 primitives decoded 60 million vertices (timeout).
+  auto j = tinySkinnedGltf();
+  j["accessors"].push_back({{"componentType", 5126}, {"count", 200000}, {"type", "VEC3"}});
+  nlohmann::json prims = nlohmann::json::array();
+  for (int i = 0; i < 300; ++i) prims.push_back({{"attributes", {{"POSITION", 5}}}});
+  j["meshes"].push_back({{"name", "Big"}, {"primitives", prims}});
+  j["nodes"].push_back({{"name", "BigNode"}, {"mesh", 1}});
+  j["scenes"][0]["nodes"].push_back(3);
+  CHECK(loadError(bytesOf(j)) == ErrorCode::Unsupported);
+  // A few sharers stay within the budget.
+  j["meshes"][1]["primitives"] = nlohmann::json::array({prims[0], prims[1], prims[2]});
+  const auto r = loadCharacterFromMemory(bytesOf(j));
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+  CHECK(r.value().meshes[1].primitives.size() == 3);
+}
+
+TEST_CASE("manyMeshesAndManyMorphTargetsLoadInLinearTime") {
+  // Were quadratic: the per-mesh search for the skins drawing it, and the report's de-duplication
+  // of target names (40,000 meshes / 20,000 targets took seconds; now well under one).
+  auto j = tinySkinnedGltf();
+  for (int i = 0; i < 40000; ++i) {
+    j["nodes"].push_back({{"mesh", 1 + i}});
+    j["meshes"].push_back({{"primitives", nlohmann::json::array()}});
+    j["scenes"][0]["nodes"].push_back(3 + i);
+  }
+  nlohmann::json targets = nlohmann::json::array(), names = nlohmann::json::array();
+  for (int i = 0; i < 20000; ++i) {
+    targets.push_back({{"POSITION", 4}});
+    names.push_back("t" + std::to_string(i));
+  }
+  j["meshes"][0]["primitives"][0]["targets"] = targets;
+  j["meshes"][0]["extras"]["targetNames"] = names;
+  bool ok = false;
+  size_t morphs = 0;
+  const double s = secondsToLoad(bytesOf(j), ok, morphs);
+  CHECK(ok);
+  CHECK(morphs == 20000);
+  CHECK(s < 8.0);  // generous: sanitizer builds on a loaded machine
+  MESSAGE("40,000 meshes + 20,000 targets loaded and reported in " << s << " s");
 }
 
 }  // TEST_SUITE
