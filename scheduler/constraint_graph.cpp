@@ -141,7 +141,9 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         pred_edge_[e.to] = ei;
         int count = ++relax_count_[e.to];
         bool suspicious = count >= 4 && (count & (count - 1)) == 0;
-        if ((e.to == 0 && cand > kEps) || cand + to_start_[e.to] > kEps || (suspicious && predecessorsLoop(e.to))) {
+        // The pin test needs no cycle: only when the caller does not want one named.
+        bool pinned = !want_cycle && cand + to_start_[e.to] > kEps;
+        if ((e.to == 0 && cand > kEps) || pinned || (suspicious && predecessorsLoop(e.to))) {
           if (want_cycle) extractCycle(e.to);
           return false;
         }
