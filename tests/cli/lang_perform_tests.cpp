@@ -149,7 +149,9 @@ void checkFeedback(const Run& r, const nlohmann::json& schedule, const std::vect
       characters.insert(who);
       const int s_start = indexOf(r, "syncPointProgress", id + ":start");
       const int s_end = indexOf(r, "syncPointProgress", id + ":end");
-      for (const auto& [key, value] : beh["sync"].items()) {
+      for (const auto& item : beh["sync"].items()) {
+        const std::string key = item.key();
+        const nlohmann::json& value = item.value();
         CAPTURE(key);
         const std::string sid = id + ":" + key;
         CHECK(countOf(r, "syncPointProgress", sid) == 1);
@@ -228,8 +230,10 @@ TEST_CASE("lang perform: VHML persons and MPML agents are the characterId of the
   </Body>
 </MPML3D>
 )";
-  for (const auto& [file, agents] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+  for (const auto& run : std::vector<std::pair<std::string, std::vector<std::string>>>{
            {"persons.vhml", {"anna", "bert", "anima"}}, {"agents.mpml", {"ken", "yuuki"}}}) {
+    const std::string& file = run.first;
+    const std::vector<std::string>& agents = run.second;
     CAPTURE(file);
     Run r("perform " + file, dir);
     CHECK(r.result.status == 0);
@@ -261,8 +265,10 @@ TEST_CASE("lang perform: an fml-apml document is FML-APML, not iFACE FML: PARSIN
   <turntaking id="t1" type="takethefloor" start="0" end="0.5"/>
 </fml>
 )";
-  for (const auto& [file, needle] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& run : std::vector<std::pair<std::string, std::string>>{
            {"greta.xml", "<fml-apml> is FML-APML"}, {"intents.fml", "<performative>, FML-APML or SAIBA FML"}}) {
+    const std::string& file = run.first;
+    const std::string& needle = run.second;
     CAPTURE(file);
     Run r("perform " + file, dir);
     CHECK(r.result.status == 1);
