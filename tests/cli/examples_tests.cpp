@@ -75,3 +75,15 @@ TEST_CASE("lexicon lists types, lexemes and the default scene") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("cli") {
+
+TEST_CASE("perform --realtime prints the same lines as the virtual clock") {
+  const std::string file = std::string(ANIMA_TEST_DATA) + "/conformance/bml/realizertester/bml-1/core/appendandreplace/testspeech1.xml";
+  auto virtual_run = anima::test::runAnima("perform '" + file + "'");
+  auto realtime_run = anima::test::runAnima("perform --realtime '" + file + "'");
+  CHECK(realtime_run.status == 0);
+  CHECK(realtime_run.out == virtual_run.out);
+}
+
+}  // TEST_SUITE
