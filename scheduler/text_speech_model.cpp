@@ -18,24 +18,29 @@ bool isVowel(char c) {
 }  // namespace
 
 int TextSpeechModel::syllables(std::string_view word) {
-  std::string w;
-  int digits = 0;
-  for (char c : word) {
-    if (std::isalpha(static_cast<unsigned char>(c))) w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    else if (std::isdigit(static_cast<unsigned char>(c))) ++digits;
-  }
-  if (w.empty()) return digits > 0 ? std::max(1, (digits * 3 + 1) / 2) : 0;
-  int groups = 0;
+  // Letters only, lower-cased on the fly; no allocation (this runs for every word of every block).
+  char last = 0, second = 0, third = 0;  // the last three letters, most recent first
+  int letters = 0, digits = 0, groups = 0;
   bool in_vowel = false;
-  for (char c : w) {
+  for (char raw : word) {
+    unsigned char u = static_cast<unsigned char>(raw);
+    if (std::isdigit(u)) {
+      ++digits;
+      continue;
+    }
+    if (!std::isalpha(u)) continue;
+    char c = static_cast<char>(std::tolower(u));
     bool v = isVowel(c);
     if (v && !in_vowel) ++groups;
     in_vowel = v;
+    third = second;
+    second = last;
+    last = c;
+    ++letters;
   }
+  if (letters == 0) return digits > 0 ? std::max(1, (digits * 3 + 1) / 2) : 0;
   // Silent final e ("come", "abode"), but not "-le" after a consonant ("humble").
-  if (w.size() > 2 && w.back() == 'e' && !isVowel(w[w.size() - 2]) &&
-      !(w[w.size() - 2] == 'l' && !isVowel(w[w.size() - 3])))
-    --groups;
+  if (letters > 2 && last == 'e' && !isVowel(second) && !(second == 'l' && !isVowel(third))) --groups;
   return std::max(1, groups) + (digits * 3 + 1) / 2;
 }
 
