@@ -127,6 +127,10 @@ struct Block {
   double submit_delay_s = 0.0;
   // MPML3D Task priority (higher pre-empts lower); 0 elsewhere.
   int priority = 0;
+  // Composition follows priority against what runs when the block is submitted (an MPML3D Task
+  // started by an event): higher than every running block REPLACE, lower than one APPEND,
+  // otherwise MERGE. composition is then ignored.
+  bool compose_by_priority = false;
   // The dialect the block was written in: "" (BML 1.0), "draft1", "vienna", "mindmakers",
   // "smartbody". Feedback reports the dialect's default sync points as well (EXPECTATIONS §2).
   std::string dialect;

@@ -5,8 +5,9 @@
 // Head/Entities/Entity declare the agents; every started Task is one block. Body@startImmediately
 // starts tasks at the document's submission; an outside event named after a Task
 // (`--event TASK=any@T`) starts it at T (Block::submit_delay_s). A task started later with a
-// higher priority than every task started before it pre-empts them (REPLACE); one with a lower
-// priority waits for them (APPEND); equal priorities run together (MERGE). Task content is a
+// higher priority than every block running at its event time pre-empts them (REPLACE); one with
+// a lower priority waits for them (APPEND); otherwise they run together (MERGE). The composer
+// decides, at submission (Block::compose_by_priority). Task content is a
 // Sequential tree of Parallel/Sequential containers and Actions (calls, mpml_call.cpp).
 #include <algorithm>
 #include <limits>
@@ -132,12 +133,9 @@ class Mpml3dReader {
       block.pos = b_.at(s.task);
       block.priority = s.priority;
       block.submit_delay_s = s.delay_s;
-      if (s.delay_s > 0) {
-        int highest = std::numeric_limits<int>::min();
-        for (size_t k = 0; k < i; ++k) highest = std::max(highest, started[k].priority);
-        if (i > 0 && s.priority > highest) block.composition = Composition::Replace;
-        else if (i > 0 && s.priority < highest) block.composition = Composition::Append;
-      }
+      // An event-started task meets whatever runs at its event time: the composer compares
+      // priorities then.
+      block.compose_by_priority = s.delay_s > 0;
       block_id_ = block.id;
       playChildren(s.task, true, Frontier{blockStartRef(0.0)}, block);
       doc_.blocks.push_back(std::move(block));

@@ -51,7 +51,7 @@ std::string scheduleJson(const Session& session) {
     Json jb;
     jb["id"] = b.id;
     jb["character"] = b.character;
-    jb["composition"] = std::string(markup::compositionName(b.composition));
+    jb["composition"] = std::string(markup::compositionName(plan.composition));
     jb["submitted"] = tidy(plan.submitted_s);
     jb["start"] = tidy(plan.start_s);
     jb["end"] = tidy(plan.end_s);

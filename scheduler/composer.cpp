@@ -18,16 +18,29 @@ double Composer::plannedEnd() const {
 const BlockPlan* Composer::submit(std::shared_ptr<const markup::Block> block, const std::string& file,
                                   double submitted_s, markup::Diagnostics& diagnostics) {
   const markup::Block& b = *block;
+  double start = submitted_s;
+  markup::Composition composition = b.composition;
+  if (b.compose_by_priority) {
+    bool any_running = false;
+    int highest = 0;
+    for (const auto& p : plans_) {
+      if (!started(p) || p.end_s <= submitted_s + kEps) continue;
+      highest = any_running ? std::max(highest, p.block->priority) : p.block->priority;
+      any_running = true;
+    }
+    composition = !any_running || b.priority == highest ? markup::Composition::Merge
+                  : b.priority > highest               ? markup::Composition::Replace
+                                                       : markup::Composition::Append;
+  }
   for (const auto& p : plans_) {
     bool active = started(p) && p.end_s > submitted_s + kEps;
-    if (active && p.block->id == b.id && b.composition != markup::Composition::Replace) {
+    if (active && p.block->id == b.id && composition != markup::Composition::Replace) {
       diagnostics.report(markup::Severity::Error, markup::BmlWarning::PARSING_FAILURE, {}, file, b.pos,
                          "block id '" + b.id + "' is already used by a pending or running block; block dropped", b.id);
       return nullptr;
     }
   }
-  double start = submitted_s;
-  switch (b.composition) {
+  switch (composition) {
     case markup::Composition::Merge: break;
     case markup::Composition::Append: start = std::max(submitted_s, plannedEnd()); break;
     case markup::Composition::Replace:
@@ -43,6 +56,7 @@ const BlockPlan* Composer::submit(std::shared_ptr<const markup::Block> block, co
   BlockPlan plan;
   plan.file = file;
   plan.sequence = sequence_++;
+  plan.composition = composition;
   plan.submitted_s = submitted_s;
   plan.start_s = start;
   BlockContext ctx;

@@ -30,6 +30,7 @@ struct BlockPlan {
   std::shared_ptr<const markup::Block> block;  // the IR it was built from
   std::string file;
   int sequence = 0;  // submission order within a run
+  markup::Composition composition = markup::Composition::Merge;  // as applied (see Block::compose_by_priority)
   double submitted_s = 0.0;
   double start_s = 0.0;     // realizer clock
   double end_s = 0.0;       // realizer clock; the interruption time when interrupted

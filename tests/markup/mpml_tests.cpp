@@ -209,9 +209,13 @@ TEST_CASE("mpml3d tasks: unstarted tasks play nothing, an event starts one, high
   REQUIRE(evented.blocks.size() == 3);
   CHECK(evented.blocks[1].id == "alarm");
   CHECK(evented.blocks[1].submit_delay_s == doctest::Approx(2.0));
-  CHECK(evented.blocks[1].composition == Composition::Replace);
+  // Event-started tasks are composed by priority against what runs at their event time
+  // (scheduler/composer.cpp; tests/cli/mpml_tasks_tests.cpp checks the REPLACE and APPEND).
+  CHECK(evented.blocks[1].compose_by_priority);
   CHECK(evented.blocks[1].priority == 5);
-  CHECK(evented.blocks[2].composition == Composition::Append);
+  CHECK(evented.blocks[2].compose_by_priority);
+  CHECK(evented.blocks[2].priority == -1);
+  CHECK_FALSE(evented.blocks[0].compose_by_priority);
   CHECK(d.size() == 0);
 }
 
