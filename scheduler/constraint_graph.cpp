@@ -140,7 +140,7 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         dist_[e.to] = cand;
         pred_edge_[e.to] = ei;
         int count = ++relax_count_[e.to];
-        bool suspicious = count >= 4 && (count & (count - 1)) == 0;
+        bool suspicious = count >= 2 && (count & (count - 1)) == 0;
         // The pin test needs no cycle: only when the caller does not want one named.
         bool pinned = !want_cycle && cand + to_start_[e.to] > kEps;
         if ((e.to == 0 && cand > kEps) || pinned || (suspicious && predecessorsLoop(e.to))) {
