@@ -18,21 +18,22 @@ struct ParamSpec {
   std::string_view name;
   Kind kind;
   std::string_view fallback;  // default text; empty = none
+  std::optional<double> fallback_number = std::nullopt;  // parseNumber(fallback)
 };
 
 constexpr ParamSpec kMode{"mode", Kind::Enum, ""};
 constexpr ParamSpec kTarget{"target", Kind::Text, ""};
-constexpr ParamSpec kAmount{"amount", Kind::Number, "0.5"};
+constexpr ParamSpec kAmount{"amount", Kind::Number, "0.5", 0.5};
 constexpr std::array kGestureParams{kMode};
 constexpr std::array kPointingParams{kTarget, kMode};
-constexpr std::array kHeadParams{ParamSpec{"repetition", Kind::Integer, "1"}, kAmount};
+constexpr std::array kHeadParams{ParamSpec{"repetition", Kind::Integer, "1", 1.0}, kAmount};
 constexpr std::array kTargetOnly{kTarget};
 constexpr std::array kGazeParams{kTarget, ParamSpec{"influence", Kind::Enum, ""},
-                                 ParamSpec{"offsetAngle", Kind::Number, "0"},
+                                 ParamSpec{"offsetAngle", Kind::Number, "0", 0.0},
                                  ParamSpec{"offsetDirection", Kind::Enum, "NONE"}};
 constexpr std::array kFaceLexemeParams{kAmount};
 constexpr std::array kFaceFacsParams{ParamSpec{"au", Kind::Integer, ""}, ParamSpec{"side", Kind::Enum, "BOTH"}, kAmount};
-constexpr std::array kFaceParams{kAmount, ParamSpec{"overshoot", Kind::Number, "0"}};
+constexpr std::array kFaceParams{kAmount, ParamSpec{"overshoot", Kind::Number, "0", 0.0}};
 constexpr std::array kLocomotionParams{kTarget, ParamSpec{"manner", Kind::Enum, "WALK"}};
 constexpr std::array kWaitParams{ParamSpec{"max-wait", Kind::Number, ""}, ParamSpec{"duration", Kind::Number, ""}};
 
@@ -132,17 +133,18 @@ void setParam(Behavior& beh, std::string_view name, std::string text, std::optio
 }
 
 // Reads one parameter value; false (diagnosed) when a number does not parse.
-bool readParam(BmlContext& ctx, const ParamSpec& spec, std::string_view value, SourcePos pos, Behavior& beh) {
-  std::string text = trimmed(value);
+// The attribute's position is computed only for a diagnostic.
+bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::xml_attribute attr, Behavior& beh) {
+  std::string text = trimmed(attr.value());
   switch (spec.kind) {
-    case Kind::Text: setParam(beh, spec.name, text, std::nullopt); return true;
+    case Kind::Text: setParam(beh, spec.name, std::move(text), std::nullopt); return true;
     case Kind::Enum: setParam(beh, spec.name, toUpper(text), std::nullopt); return true;
     case Kind::Number:
       if (std::optional<double> v = parseNumber(text)) {
-        setParam(beh, spec.name, text, *v);
+        setParam(beh, spec.name, std::move(text), *v);
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, pos,
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
                 std::string(spec.name) + "=\"" + text + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
@@ -152,7 +154,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, std::string_view value, S
         setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, pos,
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
                 std::string(spec.name) + "=\"" + text + "\" is not a valid integer; behaviour dropped", beh.id);
       return false;
     }
@@ -262,48 +264,61 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
   return true;
 }
 
-bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required) {
+bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
+                         const ElementAttributes& attrs) {
   std::optional<BehaviorType> type = elementType(ctx, el);
   if (!type) return false;
-  Behavior beh;
+  // Built in place; popped again when it is dropped.
+  std::vector<Behavior>& list = state.block.behaviors;
+  Behavior& beh = list.emplace_back();
   beh.type = *type;
   beh.pos = ctx.src.pos(el);
   beh.required = required;
   std::string_view local = localName(el.name());
 
-  beh.id = trimmed(el.attribute("id").value());
+  std::string_view raw_id = attrs.id.value();  // lives as long as the source
+  beh.id = trimmed(raw_id);
   if (beh.id.empty()) {
     if (!ctx.legacy()) {
       ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
                 "<" + std::string(local) + "> has no id (required attribute); behaviour dropped");
       if (required) state.required_failed = true;
+      list.pop_back();
       return true;
     }
     int n = ++state.generated[std::string(local)];
     beh.id = "anima-" + std::string(local) + "-" + std::to_string(n);
-    while (state.ids.count(beh.id)) beh.id += "'";
+    while (state.ids.contains(beh.id)) beh.id += "'";
     ctx.rewrite(Rewrite::GeneratedId, beh.pos, "behaviours without id get generated ids (first: \"" + beh.id + "\")");
-  } else if (state.ids.count(beh.id)) {
+  } else if (state.ids.contains(beh.id)) {
     if (ctx.dialect != BmlDialect::Mindmakers) {
       ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
                 "duplicate behaviour id \"" + beh.id + "\"; this one dropped", beh.id);
       if (required) state.required_failed = true;
+      list.pop_back();
       return true;
     }
     std::string renamed;
-    for (int k = 2; renamed.empty() || state.ids.count(renamed); ++k) renamed = beh.id + "#" + std::to_string(k);
+    for (int k = 2; renamed.empty() || state.ids.contains(renamed); ++k) renamed = beh.id + "#" + std::to_string(k);
     ctx.note("DUPLICATE_ID_RENAMED", beh.pos, "duplicate behaviour id \"" + beh.id + "\" renamed \"" + renamed +
                                                   "\"; references bind to the first", renamed);
     beh.id = renamed;
   }
-  state.ids.insert(beh.id);
+  // The id as stored in the sets: a view of the document's bytes when it is the attribute as
+  // written (the common case), else a copy.
+  const bool id_is_raw = beh.id == raw_id;
+  if (id_is_raw) state.ids.insert(raw_id);
+  else state.ids.insertCopy(beh.id);
+  if (std::span<const ParamSpec> specs = paramSpecs(beh.type); !specs.empty()) beh.params.reserve(specs.size());
+  if (attrs.sync_like > 0) beh.syncs.reserve(std::min<size_t>(attrs.sync_like, 8));
 
   bool ok = true;
-  std::string draft_type = toUpper(trimmed(el.attribute("type").value()));
+  // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
+  std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
     std::string_view name = a.name();
-    SourcePos apos = ctx.src.pos(el, a);
     if (name == "id" || name == "xmlns" || name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
+    const SourcePos apos = ctx.src.pos(el, a);
     if (name.find(':') != std::string_view::npos) {
       ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
                   "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
@@ -319,14 +334,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
         ctx.out.items().back().code = "UNKNOWN_SYNC_POINT";
         continue;
       }
-      SyncBinding binding;
-      binding.sync = std::string(sync);
+      SyncBinding& binding = beh.syncs.emplace_back();
+      binding.sync = sync;
       binding.pos = apos;
       if (!readSyncRefValue(ctx, a.value(), apos, beh.id, binding.ref, beh.id)) {
+        beh.syncs.pop_back();
         ok = false;
         continue;
       }
-      beh.syncs.push_back(std::move(binding));
       continue;
     }
     if (name == "lexeme" && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
@@ -339,7 +354,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       continue;
     }
     if (const ParamSpec* spec = findSpec(beh.type, name)) {
-      ok = readParam(ctx, *spec, a.value(), apos, beh) && ok;
+      ok = readParam(ctx, *spec, el, a, beh) && ok;
       continue;
     }
     if (beh.type == BehaviorType::Speech && (name == "ref" || name == "text" || name == "type")) continue;
@@ -376,14 +391,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       if (name == "repeats" && beh.type == BehaviorType::Head) {
         ctx.rewrite(Rewrite::Repeats, apos, "repeats= read as repetition=");
-        ok = readParam(ctx, kHeadParams[0], a.value(), apos, beh) && ok;
+        ok = readParam(ctx, kHeadParams[0], el, a, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) &&
           (name == "modality" || name == "offsetangle" || name == "offsetdirection")) {
         ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
         if (name == "modality") setParam(beh, "influence", modalityToInfluence(upper), std::nullopt);
-        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], a.value(), apos, beh) && ok;
+        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], el, a, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && name == "stance") {
@@ -425,14 +440,15 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     }
   }
   if (!ok) {
-    state.dropped.insert(beh.id);
+    if (id_is_raw) state.dropped.insert(raw_id);
+    else state.dropped.insertCopy(beh.id);
     if (required) state.required_failed = true;
+    list.pop_back();
     return true;
   }
   for (const ParamSpec& spec : paramSpecs(beh.type))
     if (!spec.fallback.empty() && !beh.param(spec.name))
-      setParam(beh, spec.name, std::string(spec.fallback), parseNumber(spec.fallback));
-  state.block.behaviors.push_back(std::move(beh));
+      setParam(beh, spec.name, std::string(spec.fallback), spec.fallback_number);
   return true;
 }
 

@@ -2,9 +2,10 @@
 // reference of a block against its behaviours (bml-1.0.md §6, §7; EXPECTATIONS.md §4, §6).
 // Resolution is linear: each reference is checked once, then drops cascade along a reverse
 // dependency list (a worklist, no recursion) until nothing changes.
-#include <deque>
+#include <algorithm>
 #include <string>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "markup/behavior_types.h"
 #include "markup/detail/bml_context.h"
@@ -34,18 +35,31 @@ enum class Resolution : uint8_t { Ok, External, UnknownBehavior, UnknownSync, Dr
 struct Resolver {
   const Block& block;
   const BlockState& state;
-  std::unordered_map<std::string_view, size_t> index;
+  // Behaviour ids (views of block.behaviors, which do not move while the resolver lives) with
+  // their index, sorted by id then index: the first behaviour of an id wins.
+  std::vector<std::pair<std::string_view, size_t>> index;
 
   Resolver(const Block& b, const BlockState& s) : block(b), state(s) {
-    for (size_t i = 0; i < b.behaviors.size(); ++i) index.emplace(b.behaviors[i].id, i);
+    index.reserve(b.behaviors.size());
+    for (size_t i = 0; i < b.behaviors.size(); ++i) index.emplace_back(b.behaviors[i].id, i);
+    if (index.size() > kLinear) std::sort(index.begin(), index.end());  // else searched in order
   }
+  static constexpr size_t kLinear = 16;
 
   Resolution resolve(const SyncRef& ref, size_t& out_target) const {
     if (ref.isBlockStart()) return Resolution::External;
     if (!ref.block.empty() && ref.block != block.id) return Resolution::External;
-    auto it = index.find(ref.behavior);
+    std::string_view behavior = ref.behavior;
+    auto it = index.end();
+    if (index.size() <= kLinear) {
+      it = std::find_if(index.begin(), index.end(), [&](const auto& e) { return e.first == behavior; });
+    } else {
+      it = std::lower_bound(index.begin(), index.end(), behavior,
+                            [](const std::pair<std::string_view, size_t>& e, std::string_view id) { return e.first < id; });
+      if (it != index.end() && it->first != behavior) it = index.end();
+    }
     if (it == index.end()) {
-      if (state.dropped.count(ref.behavior) || state.skipped.count(ref.behavior)) return Resolution::DroppedTarget;
+      if (state.dropped.contains(ref.behavior) || state.skipped.contains(ref.behavior)) return Resolution::DroppedTarget;
       return Resolution::UnknownBehavior;
     }
     out_target = it->second;
@@ -119,12 +133,15 @@ bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
   const Resolver resolver(block, state);
   const size_t n = block.behaviors.size();
   std::vector<bool> drop(n, false);
+  // Dependency edges in the order they are found; grouped by target (counting sort, stable)
+  // only when something is dropped.
   struct Edge {
+    size_t target;
     size_t dependent;
     size_t binding;
   };
-  std::vector<std::vector<Edge>> dependents(n);
-  std::deque<size_t> work;
+  std::vector<Edge> edges;
+  std::vector<size_t> work;  // FIFO: work[head..] is pending
 
   for (size_t i = 0; i < n; ++i) {
     const Behavior& beh = block.behaviors[i];
@@ -133,7 +150,7 @@ bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
       size_t target = 0;
       switch (resolver.resolve(ref, target)) {
         case Resolution::Ok:
-          if (target != i) dependents[target].push_back({i, b});
+          if (target != i) edges.push_back({target, i, b});
           break;
         case Resolution::External: break;
         case Resolution::UnknownBehavior:
@@ -158,10 +175,20 @@ bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
     }
     if (drop[i]) work.push_back(i);
   }
-  while (!work.empty()) {
-    size_t j = work.front();
-    work.pop_front();
-    for (const Edge& e : dependents[j]) {
+  std::vector<size_t> first;  // CSR over edges by target: edges of j are by_target[first[j]..first[j+1])
+  std::vector<Edge> by_target;
+  if (!work.empty()) {
+    first.assign(n + 1, 0);
+    for (const Edge& e : edges) ++first[e.target + 1];
+    for (size_t j = 0; j < n; ++j) first[j + 1] += first[j];
+    by_target.resize(edges.size());
+    std::vector<size_t> fill(first.begin(), first.end() - 1);
+    for (const Edge& e : edges) by_target[fill[e.target]++] = e;
+  }
+  for (size_t head = 0; head < work.size(); ++head) {
+    size_t j = work[head];
+    for (size_t k = first[j]; k < first[j + 1]; ++k) {
+      const Edge& e = by_target[k];
       if (drop[e.dependent]) continue;
       drop[e.dependent] = true;
       const Behavior& beh = block.behaviors[e.dependent];
@@ -198,30 +225,41 @@ bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
                 describe(ref) + " refers to \"" + ref.behavior + "\", which was dropped or skipped; term removed");
     return false;
   };
-  std::vector<Constraint> kept;
-  kept.reserve(block.constraints.size());
-  for (Constraint& con : block.constraints) {
+  // Kept constraints and terms are compacted in place, in order.
+  size_t kept = 0;
+  for (size_t c = 0; c < block.constraints.size(); ++c) {
+    Constraint& con = block.constraints[c];
     bool error = false;
     bool keep = !con.has_ref || pointUsable(con.ref, error);
-    std::vector<SyncRef> terms;
-    for (SyncRef& t : con.terms) {
+    size_t terms = 0;
+    for (size_t t = 0; t < con.terms.size(); ++t) {
       if (error) break;
-      if (pointUsable(t, error)) terms.push_back(std::move(t));
+      if (pointUsable(con.terms[t], error)) {
+        if (terms != t) con.terms[terms] = std::move(con.terms[t]);
+        ++terms;
+      }
     }
-    con.terms = std::move(terms);
+    con.terms.erase(con.terms.begin() + static_cast<ptrdiff_t>(terms), con.terms.end());
     keep = keep && !error && !con.terms.empty();
-    if (keep) kept.push_back(std::move(con));
-    else if (con.required) state.required_failed = true;
+    if (keep) {
+      if (kept != c) block.constraints[kept] = std::move(con);
+      ++kept;
+    } else if (con.required) {
+      state.required_failed = true;
+    }
   }
-  block.constraints = std::move(kept);
+  block.constraints.erase(block.constraints.begin() + static_cast<ptrdiff_t>(kept), block.constraints.end());
 
-  std::vector<Behavior> live;
-  live.reserve(n);
+  size_t live = 0;
   for (size_t i = 0; i < n; ++i) {
-    if (!drop[i]) live.push_back(std::move(block.behaviors[i]));
-    else if (block.behaviors[i].required) state.required_failed = true;
+    if (!drop[i]) {
+      if (live != i) block.behaviors[live] = std::move(block.behaviors[i]);
+      ++live;
+    } else if (block.behaviors[i].required) {
+      state.required_failed = true;
+    }
   }
-  block.behaviors = std::move(live);
+  block.behaviors.erase(block.behaviors.begin() + static_cast<ptrdiff_t>(live), block.behaviors.end());
 
   if (state.required_failed) {
     ctx.warning(BmlWarning::IMPOSSIBLE_TO_SCHEDULE, block.pos,

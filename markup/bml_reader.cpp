@@ -19,6 +19,8 @@
 // - Greta duplicate ids: renamed id#2 with DUPLICATE_ID_RENAMED (None); elsewhere an error.
 // - A bare negative time is an error except in the mindmakers dialect (kept; the scheduler shifts).
 // - Something inside <required> dropped: the block fails with IMPOSSIBLE_TO_SCHEDULE at `<bml`.
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "markup/detail/bml_context.h"
@@ -100,8 +102,8 @@ bool hasElementChild(pugi::xml_node el) {
 void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool bml_namespace) {
   std::string_view id = el.attribute("id").value();
   if (!id.empty()) {
-    state.ids.insert(std::string(id));
-    state.skipped.insert(std::string(id));
+    state.ids.insert(id);  // a view of the document's bytes
+    state.skipped.insert(id);
   }
   std::string what = std::string("<") + el.name() + ">";
   if (!id.empty()) what += " (id " + std::string(id) + ")";
@@ -119,6 +121,8 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
 constexpr size_t kMaxBlockElements = 50000;
 
 void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
+  // The default namespace in scope for the children, looked up once rather than per child.
+  const std::string_view parent_ns = namespaceOfPrefix(parent, {});
   for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
     if (state.capped) return;
@@ -130,13 +134,14 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
       return;
     }
     std::string_view local = localName(child.name());
-    if (!ctx.isBmlElement(child)) {
+    const ElementAttributes attrs = scanAttributes(child);
+    if (!ctx.isBmlElement(child, parent_ns, attrs.xmlns)) {
       reportSkipped(ctx, state, child, false);
     } else if (local == "required") {
       readChildren(ctx, state, child, true);
     } else if (local == "constraint") {
       readConstraintElement(ctx, state, child, required);
-    } else if (!readBehaviorElement(ctx, state, child, required)) {
+    } else if (!readBehaviorElement(ctx, state, child, required, attrs)) {
       reportSkipped(ctx, state, child, true);
     }
   }
@@ -191,6 +196,9 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   ctx.character = block.character;
   if (composition) block.composition = readComposition(ctx, el, composition);
 
+  size_t children = 0;
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) children += c.type() == pugi::node_element;
+  block.behaviors.reserve(std::min(children, kMaxBlockElements));
   BlockState state(block);
   readChildren(ctx, state, el, false);
   if (resolveBlockReferences(ctx, state)) doc.blocks.push_back(std::move(block));
@@ -198,8 +206,39 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
 
 }  // namespace
 
-bool BmlContext::isBmlElement(pugi::xml_node node) const {
-  std::string_view ns = namespaceOf(node);
+bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
+
+bool BmlContext::isBmlElement(pugi::xml_node node, std::string_view parent_default_ns,
+                              pugi::xml_attribute own_xmlns) const {
+  std::string_view name = node.name();
+  if (name.find(':') != std::string_view::npos) return isBmlElement(node);
+  return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns.value()) : parent_default_ns);
+}
+
+ElementAttributes scanAttributes(pugi::xml_node el) {
+  ElementAttributes out;
+  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
+    const char* name = a.name();
+    switch (name[0]) {
+      case 'x':
+        if (!out.xmlns && std::strcmp(name, "xmlns") == 0) out.xmlns = a;
+        break;
+      case 'i':
+        if (!out.id && name[1] == 'd' && name[2] == 0) out.id = a;
+        break;
+      case 's':  // start, stroke*, stroke_*
+      case 'r':  // ready, relax
+      case 'e':  // end
+      case 'a':  // attackPeak, attack_peak
+        ++out.sync_like;
+        break;
+      default: break;
+    }
+  }
+  return out;
+}
+
+bool BmlContext::isBmlNamespace(pugi::xml_node node, std::string_view ns) const {
   if (ns == kBmlNamespace || ns == kCoreExtensionsNamespace) return true;
   if (!legacy()) return false;
   if (!prefixOf(node.name()).empty() && ns.empty()) return false;  // undeclared prefix (sbm:)

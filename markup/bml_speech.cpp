@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <unordered_set>
 
 #include "markup/detail/bml_context.h"
 
@@ -16,18 +15,31 @@ constexpr std::string_view kSsmlType = "application/ssml+xml";
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 struct TextCollector {
-  std::string raw;
+  std::string text;      // whitespace-normalised as it is collected (normaliseSpace of the whole)
+  bool pending = false;  // white space after content not yet written
   uint32_t words = 0;
   bool in_word = false;
-  std::unordered_set<std::string> marker_ids;
+  IdSet marker_ids;
 
-  void add(std::string_view text) {
-    raw.append(text);
-    for (char c : text) {
-      bool space = isSpace(c);
-      if (!space && !in_word) ++words;
-      in_word = !space;
+  // One pass: words counted and white space collapsed as appendNormalisedSpace does.
+  void add(std::string_view piece) {
+    size_t old = text.size();
+    text.resize(old + piece.size() + 1);
+    char* const begin = text.data();
+    char* w = begin + old;
+    for (char c : piece) {
+      if (isSpace(c)) {
+        pending = w != begin;
+        in_word = false;
+        continue;
+      }
+      if (!in_word) ++words;
+      in_word = true;
+      if (pending) *w++ = ' ';
+      pending = false;
+      *w++ = c;
     }
+    text.resize(static_cast<size_t>(w - begin));
   }
 };
 
@@ -50,18 +62,20 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
       if (local == "mark" && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
         ctx.rewrite(Rewrite::SsmlMark, ctx.src.pos(n), "<mark name> markers read as <sync id> (a leading \"speechId:\" is stripped)");
       if (local == "sync" || local == "tm" || local == "mark") {
-        std::string id = normaliseSpace(id_attr.value());
+        std::string_view raw = id_attr.value();  // lives as long as the source
+        std::string id = normaliseSpace(raw);
         if (local == "mark") {
           size_t colon = id.rfind(':');
           if (colon != std::string::npos) id = id.substr(colon + 1);
         }
         if (id.empty()) {
           ctx.note("MARKER_WITHOUT_ID", ctx.src.pos(n), "speech marker <" + std::string(local) + "> has no id; ignored", beh.id);
-        } else if (!tc.marker_ids.insert(id).second) {
+        } else if (!(raw.ends_with(id) ? tc.marker_ids.insert(raw.substr(raw.size() - id.size()))
+                                         : tc.marker_ids.insertCopy(id))) {
           ctx.note("DUPLICATE_MARKER", ctx.src.pos(n), "speech marker \"" + id + "\" appears twice; the first one counts", beh.id);
         } else {
-          SpeechMarker m;
-          m.id = id;
+          SpeechMarker& m = beh.markers.emplace_back();
+          m.id = std::move(id);
           m.word_index = tc.words;
           m.pos = ctx.src.pos(n);
           if (pugi::xml_attribute t = n.attribute("time")) {
@@ -69,11 +83,11 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
             if (!v || *v < 0 || *v > 1.0e6) {
               ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(n, t),
                         "marker time=\"" + normaliseSpace(t.value()) + "\" is not a time in seconds; behaviour dropped", beh.id);
+              beh.markers.pop_back();
               return false;
             }
             m.time_s = *v;
           }
-          beh.markers.push_back(std::move(m));
         }
       } else if (local != "description") {
         descend = true;  // SSML prosody, Greta pitchaccent/boundary, MaryXML phrases: their text counts
@@ -152,7 +166,7 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
     ctx.error(BmlWarning::PARSING_FAILURE, beh.pos, "<speech> needs a <text> child; behaviour dropped", beh.id);
     return false;
   }
-  beh.text = normaliseSpace(tc.raw);
+  beh.text = std::move(tc.text);
   checkAudio(ctx, el, beh);
   return true;
 }

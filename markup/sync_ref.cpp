@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 #include "markup/detail/xml.h"
 
@@ -45,9 +44,57 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+bool isIdChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+// The common form `beh:sync[+|-number]` (ids of letters, digits and '_', nothing else), read in
+// one pass. Returns false, leaving out alone, for anything else, and for an offset out of range
+// (the general parser then says why); when it returns true the general parser would have given
+// the same result.
+bool parseSimple(std::string_view s, SyncRef& out) {
+  size_t n = s.size(), i = 0;
+  while (i < n && isIdChar(s[i])) ++i;
+  if (i == 0 || i >= n || s[i] != ':') return false;
+  size_t colon = i++;
+  while (i < n && isIdChar(s[i])) ++i;
+  if (i == colon + 1) return false;
+  size_t sync_end = i;
+  double offset = 0.0;
+  if (i < n) {
+    if (s[i] != '+' && s[i] != '-') return false;
+    bool negative = s[i] == '-';
+    size_t digits = 0, dots = 0;
+    for (size_t k = i + 1; k < n; ++k) {
+      if (s[k] >= '0' && s[k] <= '9') ++digits;
+      else if (s[k] == '.') ++dots;
+      else return false;
+    }
+    if (digits == 0 || dots > 1) return false;
+    std::optional<double> magnitude = detail::parseNumber(s.substr(i + 1));
+    if (!magnitude || *magnitude > kMaxSyncOffset_s) return false;
+    offset = negative ? -*magnitude : *magnitude;
+  }
+  std::string_view behavior = s.substr(0, colon), sync = s.substr(colon + 1, sync_end - colon - 1);
+  out.block.clear();
+  out.iteration = 0;
+  out.offset_s = offset;
+  if (behavior == "bml" && sync == "start") {
+    out.behavior.clear();
+    out.sync.clear();
+  } else {
+    out.behavior.assign(behavior);
+    out.sync.assign(sync);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
+  if (!text.empty() && isIdChar(text.front()) && !(text.front() >= '0' && text.front() <= '9') &&
+      parseSimple(text, out))
+    return true;
   SourcePos pos = out.pos;
   out = SyncRef{};
   out.pos = pos;
@@ -86,17 +133,22 @@ bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
   }
   if (has_sign) return fail(out_error, "'+' or '-' in a sync reference must be followed by a finite number");
 
-  std::vector<std::string_view> parts;
+  // At most four parts are kept; more is an error, reported after an empty part.
+  std::string_view parts[4];
+  size_t part_count = 0;
+  bool empty_part = false;
   for (size_t b = 0;;) {
     size_t c = body.find(':', b);
-    parts.push_back(trim(body.substr(b, c == std::string_view::npos ? std::string_view::npos : c - b)));
+    std::string_view part = trim(body.substr(b, c == std::string_view::npos ? std::string_view::npos : c - b));
+    empty_part = empty_part || part.empty();
+    if (part_count < 4) parts[part_count] = part;
+    ++part_count;
     if (c == std::string_view::npos) break;
     b = c + 1;
   }
-  for (std::string_view part : parts)
-    if (part.empty()) return fail(out_error, "empty part in sync reference (leading, trailing or double ':')");
-  if (parts.size() < 2) return fail(out_error, "sync reference has no sync id (expected beh:sync)");
-  if (parts.size() > 4) return fail(out_error, "too many ':' parts in sync reference (at most block:beh:stroke:n)");
+  if (empty_part) return fail(out_error, "empty part in sync reference (leading, trailing or double ':')");
+  if (part_count < 2) return fail(out_error, "sync reference has no sync id (expected beh:sync)");
+  if (part_count > 4) return fail(out_error, "too many ':' parts in sync reference (at most block:beh:stroke:n)");
 
   auto iteration = [&](std::string_view t) -> bool {
     std::optional<long> n = detail::parseInteger(t);
@@ -104,10 +156,10 @@ bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
     out.iteration = static_cast<int>(*n);
     return true;
   };
-  if (parts.size() == 2) {
+  if (part_count == 2) {
     out.behavior = parts[0];
     out.sync = parts[1];
-  } else if (parts.size() == 3) {
+  } else if (part_count == 3) {
     if (looksNumeric(parts[2])) {
       if (parts[1] != "stroke") return fail(out_error, "only 'stroke' takes an iteration index");
       if (!iteration(parts[2])) return false;

@@ -3,6 +3,7 @@
 // bml_constraints.cpp): the state of one document and one block while they are read.
 
 #include <bitset>
+#include <forward_list>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -71,6 +72,11 @@ struct BmlContext {
   // Element whose namespace makes it a BML element in this document (core, or un-prefixed in an
   // old dialect, or the core-extensions namespace).
   bool isBmlElement(pugi::xml_node node) const;
+  // Same, for a child of an element whose default namespace is parent_default_ns, given its own
+  // first xmlns= attribute (null when it has none).
+  bool isBmlElement(pugi::xml_node node, std::string_view parent_default_ns, pugi::xml_attribute own_xmlns) const;
+  // Same, for an element whose namespace is ns.
+  bool isBmlNamespace(pugi::xml_node node, std::string_view ns) const;
 
   std::string feedbackId(std::string_view behavior_id) const {
     return behavior_id.empty() ? block_id : block_id + ":" + std::string(behavior_id);
@@ -83,12 +89,53 @@ struct BmlContext {
   void rewrite(Rewrite kind, SourcePos pos, std::string_view message);
 };
 
+// A set of ids without an allocation per id: views searched linearly while the set is small,
+// hashed once it grows (so a block of 50,000 behaviours stays linear). A view must outlive the
+// set: the document's own bytes (XmlSource keeps them) or a string given to insertCopy.
+class IdSet {
+ public:
+  bool contains(std::string_view id) const {
+    if (!hashed_.empty()) return hashed_.count(id) != 0;
+    for (std::string_view v : views_)
+      if (v == id) return true;
+    return false;
+  }
+  // The view is stored as is; false when the id was already there.
+  bool insert(std::string_view id) {
+    if (contains(id)) return false;
+    add(id);
+    return true;
+  }
+  // Stores a copy of the id.
+  bool insertCopy(std::string_view id) {
+    if (contains(id)) return false;
+    owned_.emplace_front(id);
+    add(owned_.front());
+    return true;
+  }
+
+ private:
+  static constexpr size_t kLinear = 24;
+  void add(std::string_view id) {
+    views_.push_back(id);
+    if (!hashed_.empty()) {
+      hashed_.insert(id);
+    } else if (views_.size() > kLinear) {
+      hashed_.reserve(views_.size() * 2);
+      hashed_.insert(views_.begin(), views_.end());
+    }
+  }
+  std::vector<std::string_view> views_;
+  std::unordered_set<std::string_view> hashed_;
+  std::forward_list<std::string> owned_;
+};
+
 // Per-block bookkeeping for id checks and reference resolution.
 struct BlockState {
   Block& block;
-  std::unordered_set<std::string> ids;      // every behaviour id seen (core, custom, dropped)
-  std::unordered_set<std::string> dropped;  // ids of behaviours dropped while reading
-  std::unordered_set<std::string> skipped;  // ids of skipped custom / unsupported behaviours
+  IdSet ids;      // every behaviour id seen (core, custom, dropped)
+  IdSet dropped;  // ids of behaviours dropped while reading
+  IdSet skipped;  // ids of skipped custom / unsupported behaviours
   std::unordered_map<std::string, int> generated;  // element name -> count, for generated ids
   bool required_failed = false;  // a behaviour or constraint inside <required> was dropped
   size_t elements = 0;           // child elements read so far (for the size cap)
@@ -96,13 +143,23 @@ struct BlockState {
   explicit BlockState(Block& b) : block(b) {}
 };
 
+// What the walk over a block's children learns in one pass over an element's attributes, so
+// that nothing looks an attribute up by name (a linear scan each time) afterwards.
+struct ElementAttributes {
+  pugi::xml_attribute xmlns;  // the first xmlns=, or null
+  pugi::xml_attribute id;     // the first id=, or null
+  size_t sync_like = 0;       // attributes that may be sync points (an upper bound, for reserve)
+};
+ElementAttributes scanAttributes(pugi::xml_node el);
+
 // Sync point attribute names of BML 1.0 (and their draft spellings, mapped).
 std::string_view syncAttributeName(std::string_view attribute, bool legacy);
 
 // bml_behaviors.cpp
 // Reads one behaviour element in a BML namespace. Returns false when the element is not a
 // behaviour this reader knows (the caller then reports BEHAVIOR_TYPE_NOT_SUPPORTED).
-bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required);
+bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
+                         const ElementAttributes& attrs);
 // Reads a sync reference attribute value; reports and returns false when it is invalid.
 bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
                       SyncRef& out, std::string_view behavior_id);

@@ -10,10 +10,11 @@ namespace {
 
 // Offset of the first NUL byte or invalid UTF-8 sequence, or npos; *nul tells which. ASCII runs
 // are skipped eight bytes at a time.
-size_t firstBadByte(std::string_view s, bool* nul) {
+size_t firstBadByte(std::string_view s, bool* nul, bool* ascii) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
   size_t n = s.size(), i = 0;
   *nul = false;
+  *ascii = true;
   while (i < n) {
     if (i + 8 <= n) {
       uint64_t w;
@@ -31,6 +32,7 @@ size_t firstBadByte(std::string_view s, bool* nul) {
       return i;
     }
     if (c < 0x80) { ++i; continue; }
+    *ascii = false;
     size_t len;
     uint32_t cp;
     if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
@@ -64,9 +66,22 @@ LineIndex::LineIndex(std::string_view text) : text_(text) {
 
 SourcePos LineIndex::at(size_t offset) const {
   offset = std::min(offset, text_.size());
-  auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
-  size_t line = static_cast<size_t>(it - starts_.begin());  // 1-based
-  size_t start = starts_[line - 1];
+  size_t h = hint_, count = starts_.size();
+  if (starts_[h] <= offset) {
+    // Forward: a few lines linearly, then binary search over the rest.
+    size_t steps = 0;
+    while (h + 1 < count && starts_[h + 1] <= offset && steps < 8) ++h, ++steps;
+    if (h + 1 < count && starts_[h + 1] <= offset)
+      h = static_cast<size_t>(std::upper_bound(starts_.begin() + static_cast<ptrdiff_t>(h), starts_.end(), offset) -
+                              starts_.begin()) - 1;
+  } else {
+    h = static_cast<size_t>(std::upper_bound(starts_.begin(), starts_.begin() + static_cast<ptrdiff_t>(h), offset) -
+                            starts_.begin()) - 1;
+  }
+  hint_ = h;
+  size_t line = h + 1;  // 1-based
+  size_t start = starts_[h];
+  if (ascii_) return {static_cast<uint32_t>(line), static_cast<uint32_t>(offset - start + 1)};
   uint32_t column = 1;
   for (size_t i = start; i < offset; ++i)
     if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;
@@ -77,8 +92,10 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
   file_ = file;
   text_ = bytes;
   lines_.emplace(text_);
-  bool nul = false;
-  if (size_t bad = firstBadByte(text_, &nul); bad != std::string_view::npos) {
+  bool nul = false, ascii = false;
+  size_t bad = firstBadByte(text_, &nul, &ascii);
+  lines_->setAscii(ascii && bad == std::string_view::npos);
+  if (bad != std::string_view::npos) {
     out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(bad), nul ? "NUL byte in document" : "invalid UTF-8 sequence");
     return false;
   }
@@ -105,7 +122,9 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     out.error(BmlWarning::PARSING_FAILURE, file_, {1, 1}, "document has no root element");
     return false;
   }
-  // Depth check without recursion.
+  // Depth check without recursion. A node deeper than kMaxDepth has more than kMaxDepth element
+  // ancestors, each opened by its own '<': with no more '<' than that in the text, no walk.
+  if (std::count(text_.begin(), text_.end(), '<') <= kMaxDepth) return true;
   int depth = 0;
   for (pugi::xml_node n = doc_.document_element(); n;) {
     if (n.first_child()) {
@@ -177,6 +196,9 @@ std::optional<double> parseNumber(std::string_view text) {
   std::string_view s = text.substr(b, e - b);
   if (s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return std::nullopt;
+  // Anything finite starts with a digit, '.' or '-' (from_chars reads "inf" and "nan" too, which
+  // are rejected below anyway).
+  if (!((s.front() >= '0' && s.front() <= '9') || s.front() == '.' || s.front() == '-')) return std::nullopt;
   double value = 0;
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::general);
   if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
@@ -197,19 +219,34 @@ std::optional<long> parseInteger(std::string_view text) {
 }
 
 std::string normaliseSpace(std::string_view text) {
+  const char* p = text.data();
+  size_t n = text.size();
+  // Already normal (the common case for ids and attribute values): one copy.
+  bool normal = n == 0 || (!isSpace(p[0]) && !isSpace(p[n - 1]));
+  for (size_t i = 0; normal && i < n; ++i)
+    if (isSpace(p[i]) && (p[i] != ' ' || isSpace(p[i + 1]))) normal = false;  // p[n-1] is no space
+  if (normal) return std::string(text);
   std::string out;
-  out.reserve(text.size());
-  bool pending = false;
+  appendNormalisedSpace(out, text, false);
+  return out;
+}
+
+bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending) {
+  size_t old = out.size();
+  out.resize(old + text.size() + 1);
+  char* w = out.data() + old;
+  char* const begin = out.data();
   for (char c : text) {
     if (isSpace(c)) {
-      pending = !out.empty();
+      pending = w != begin;
       continue;
     }
-    if (pending) out += ' ';
+    if (pending) *w++ = ' ';
     pending = false;
-    out += c;
+    *w++ = c;
   }
-  return out;
+  out.resize(static_cast<size_t>(w - begin));
+  return pending;
 }
 
 std::string toUpper(std::string_view text) {

@@ -19,14 +19,20 @@ inline constexpr int kMaxDepth = 256;
 
 // Line starts of a buffer, for offset -> (line, column) by binary search. Columns count UTF-8
 // code points, so a tab is one column.
+// Positions are asked for in document order, so the last line found is tried first and a
+// column in an all-ASCII text is a subtraction.
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text);
   SourcePos at(size_t offset) const;
+  // The text holds no byte >= 0x80: a column is then the byte distance from the line start.
+  void setAscii(bool ascii) { ascii_ = ascii; }
 
  private:
   std::string_view text_;
   std::vector<size_t> starts_;
+  bool ascii_ = false;
+  mutable size_t hint_ = 0;  // index into starts_ of the line last found
 };
 
 // A loaded document. pugixml parses one private copy in place; positions are recovered from
@@ -71,6 +77,10 @@ std::optional<long> parseInteger(std::string_view text);
 
 // Collapses runs of XML whitespace to single spaces and trims both ends.
 std::string normaliseSpace(std::string_view text);
+// Streaming form: appends text to out, collapsing whitespace as normaliseSpace would over the
+// concatenation of every piece appended so far. pending (the previous piece ended in white
+// space after content) is passed in and returned. A space still pending at the end is dropped.
+bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending);
 std::string toUpper(std::string_view text);
 
 }  // namespace anima::markup::detail
