@@ -1,6 +1,7 @@
 // Speech content (bml-1.0.md §5, §8, §12): <text> with <sync id> markers, the SSML description
 // level (<speak> with <mark name>), and the pre-1.0 forms (text=, raw text, <tm id time>, ref=).
 #include <climits>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,23 +22,30 @@ struct TextCollector {
   bool in_word = false;
   IdSet marker_ids;
 
-  // One pass: words counted and white space collapsed as appendNormalisedSpace does.
+  // One pass over runs of white space and of other characters: words counted and white space
+  // collapsed as normaliseSpace does over the concatenation of the pieces.
   void add(std::string_view piece) {
     size_t old = text.size();
     text.resize(old + piece.size() + 1);
     char* const begin = text.data();
     char* w = begin + old;
-    for (char c : piece) {
-      if (isSpace(c)) {
+    const char* p = piece.data();
+    const char* const end = p + piece.size();
+    while (p < end) {
+      if (isSpace(*p)) {
         pending = w != begin;
         in_word = false;
+        while (++p < end && isSpace(*p)) {}
         continue;
       }
+      const char* run = p;
+      while (++p < end && !isSpace(*p)) {}
       if (!in_word) ++words;
       in_word = true;
       if (pending) *w++ = ' ';
       pending = false;
-      *w++ = c;
+      std::memcpy(w, run, static_cast<size_t>(p - run));
+      w += p - run;
     }
     text.resize(static_cast<size_t>(w - begin));
   }

@@ -117,6 +117,7 @@ class IdSet {
  private:
   static constexpr size_t kLinear = 24;
   void add(std::string_view id) {
+    if (views_.empty()) views_.reserve(8);
     views_.push_back(id);
     if (!hashed_.empty()) {
       hashed_.insert(id);
