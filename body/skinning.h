@@ -18,6 +18,23 @@ namespace anima::body {
 
 inline constexpr int kMaxSkinInfluences = 8;
 
+// Instruction set of the body kernels (skinning here, morphs in morph.h), chosen once, at the first
+// job run or query: kAvx2 (8 lanes, FMA) when the CPU reports both AVX2 and FMA, else kSse2 (the
+// x86-64 baseline, 4 lanes); kScalar only in builds without SSE2. The AVX2 kernels are compiled
+// with a target attribute, so the default build (no -march) carries both and needs no flags.
+// Override: environment variable ANIMA_SIMD=sse2 forces the SSE2 kernels (to measure both levels
+// in one binary); ANIMA_SIMD=avx2 or an unknown value keeps the detected level. Results of the
+// levels differ by rounding only (FMA contracts multiply-adds).
+enum class SimdLevel : std::uint8_t { kScalar, kSse2, kAvx2 };
+
+SimdLevel simdLevel();                  // the level the jobs use now
+const char* simdLevelName(SimdLevel);   // "scalar", "sse2", "avx2"
+// Levels this build and this CPU can run, slowest first (the last is the detected default).
+std::span<const SimdLevel> availableSimdLevels();
+// Test and benchmark hook: makes later job runs use `level`. False (nothing changes) if it is not
+// in availableSimdLevels(). Not synchronised with jobs running on other threads.
+bool setSimdLevel(SimdLevel level);
+
 // True when every joint index is below joint_count and there are influences * vertex_count of
 // them. The skinning jobs do not check indices per vertex (hot path): check once at load.
 bool validateInfluences(std::span<const std::uint16_t> joint_indices, int joint_count);
