@@ -5,8 +5,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "body/skinning.h"  // SimdLevel: the kernels follow the same dispatch
+
 #if defined(__SSE2__)
 #include <immintrin.h>
+#endif
+
+// AVX2 + FMA kernels compiled with a target attribute (no -march needed), picked at run time.
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
+#define ANIMA_HAVE_AVX2 1
+#define ANIMA_AVX2 __attribute__((target("avx2,fma")))
 #endif
 
 namespace anima::body {
@@ -22,11 +30,54 @@ struct DenseTerm {
   const float* deltas;  // n floats
 };
 
+#if defined(ANIMA_HAVE_AVX2)
+// accumulate() below, for blocks of 2,048 floats (8 KB, stays in L1): the block is read from
+// src, then updated in place by groups of 4 targets, each group streaming 4 contiguous 8 KB runs
+// of deltas. Fewer concurrent streams than one chunk across all targets keep the L2 and L3
+// prefetchers ahead (14 us instead of 17 us for 16 targets of 3,000 P+N vertices, which do not fit
+// in L2). Returns the floats done (whole blocks).
+ANIMA_AVX2 std::size_t accumulateAvx2(const float* src, const DenseTerm* terms, std::size_t count,
+                                      float* out, std::size_t n) {
+  constexpr std::size_t kBlock = 2048, kGroup = 4;
+  std::size_t i0 = 0;
+  for (; i0 + kBlock <= n; i0 += kBlock) {
+    float* o = out + i0;
+    std::size_t t = 0;
+    do {
+      const std::size_t g = std::min(kGroup, count - t);
+      const float* in = t == 0 ? src + i0 : o;
+      __m256 w[kGroup];
+      const float* d[kGroup];
+      for (std::size_t k = 0; k < g; ++k) {
+        w[k] = _mm256_broadcast_ss(&terms[t + k].weight);
+        d[k] = terms[t + k].deltas + i0;
+      }
+      for (std::size_t i = 0; i < kBlock; i += 16) {
+        __m256 a0 = _mm256_loadu_ps(in + i), a1 = _mm256_loadu_ps(in + i + 8);
+        for (std::size_t k = 0; k < g; ++k) {
+          a0 = _mm256_fmadd_ps(w[k], _mm256_loadu_ps(d[k] + i), a0);
+          a1 = _mm256_fmadd_ps(w[k], _mm256_loadu_ps(d[k] + i + 8), a1);
+        }
+        _mm256_storeu_ps(o + i, a0);
+        _mm256_storeu_ps(o + i + 8, a1);
+      }
+      t += g;
+    } while (t < count);
+  }
+  return i0;
+}
+#endif
+
 // out[i] = src[i] + sum_t terms[t].weight * terms[t].deltas[i] for i < n floats. The sum over
-// targets runs in registers for each chunk of 16 floats, so the output is written once. src may
-// be out.
-void accumulate(const float* src, const DenseTerm* terms, std::size_t count, float* out, std::size_t n) {
+// targets runs in registers for each chunk of 16 floats, so the output is written once (AVX2:
+// blocked, see accumulateAvx2). src may be out.
+void accumulate(const float* src, const DenseTerm* terms, std::size_t count, float* out, std::size_t n,
+                SimdLevel level) {
   std::size_t i = 0;
+#if defined(ANIMA_HAVE_AVX2)
+  if (level == SimdLevel::kAvx2) i = accumulateAvx2(src, terms, count, out, n);
+#endif
+  (void)level;
 #if defined(__SSE2__)
   for (; i + 16 <= n; i += 16) {
     __m128 a0 = _mm_loadu_ps(src + i), a1 = _mm_loadu_ps(src + i + 4);
@@ -80,6 +131,7 @@ bool MorphJob::run() const {
   const std::size_t n = base_positions.size();
   if (n == 0) return true;
   const bool normals = !base_normals.empty();
+  const SimdLevel level = simdLevel();
   // Active dense targets, gathered once: (weight, position deltas, normal deltas or null).
   DenseTerm pos_terms[kMaxFusedTargets], nrm_terms[kMaxFusedTargets];
   std::size_t pos_count = 0, nrm_count = 0;
@@ -96,10 +148,10 @@ bool MorphJob::run() const {
       if (normals && !target.normal_deltas.empty()) nrm_terms[nrm_count++] = {w, &target.normal_deltas[0].x};
     }
     accumulate(first ? &base_positions[0].x : &out_positions[0].x, pos_terms, pos_count,
-               &out_positions[0].x, n * 3);
+               &out_positions[0].x, n * 3, level);
     if (normals) {
       accumulate(first ? &base_normals[0].x : &out_normals[0].x, nrm_terms, nrm_count,
-                 &out_normals[0].x, n * 3);
+                 &out_normals[0].x, n * 3, level);
     }
     first = false;
     if (t >= targets.size()) break;
