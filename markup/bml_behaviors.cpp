@@ -82,9 +82,13 @@ bool isIgnoredDraftAttribute(std::string_view name) {
 
 std::string trimmed(std::string_view s) { return normaliseSpace(s); }
 
-// Draft gaze modality -> BML 1.0 influence (bml-1.0.md §12).
+// BML 1.0 gaze influence. NECK, the draft value the peer suites use, is read as HEAD without a
+// warning (bml/EXPECTATIONS.md §1, decision).
+std::string canonicalInfluence(std::string upper) { return upper == "NECK" ? std::string("HEAD") : upper; }
+
+// Draft gaze modality -> BML 1.0 influence (bml-1.0.md §12; NECK then reads as HEAD).
 std::string modalityToInfluence(std::string upper) {
-  if (upper == "HEAD") return "NECK";
+  if (upper == "HEAD" || upper == "NECK") return "HEAD";
   if (upper == "TORSO") return "WAIST";
   if (upper == "LEGS") return "WHOLE";
   return upper;
@@ -138,7 +142,10 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
   std::string text = trimmed(attr.value());
   switch (spec.kind) {
     case Kind::Text: setParam(beh, spec.name, std::move(text), std::nullopt); return true;
-    case Kind::Enum: setParam(beh, spec.name, toUpper(text), std::nullopt); return true;
+    case Kind::Enum:
+      setParam(beh, spec.name, spec.name == "influence" ? canonicalInfluence(toUpper(text)) : toUpper(text),
+               std::nullopt);
+      return true;
     case Kind::Number:
       if (std::optional<double> v = parseNumber(text)) {
         setParam(beh, spec.name, std::move(text), *v);

@@ -321,3 +321,16 @@ TEST_CASE("realizertester: testPersistence (draft1) keeps the posture until a RE
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("cli") {
+
+TEST_CASE("realizertester: influence NECK is read as HEAD in the plan (decision)") {
+  auto j = anima::test::scheduleOf("testgaze.xml", nullptr, nullptr, dir("bml-1"));
+  REQUIRE(j["blocks"].size() == 1);
+  const auto& gaze = j["blocks"][0]["behaviors"][0];
+  CHECK(gaze["influence"] == "HEAD");
+  CHECK(gaze["offsetDirection"] == "NONE");
+  CHECK(gaze["offsetAngle"] == 0.0);
+}
+
+}  // TEST_SUITE

@@ -206,7 +206,7 @@ TEST_SUITE("markup") {
     auto g = readConformance("realizertester/bml-1/core/testgazeshift.xml");
     const Behavior* gaze = g.beh("gaze1");
     CHECK(gaze->type == BehaviorType::GazeShift);
-    CHECK(gaze->param("influence")->text == "NECK");
+    CHECK(gaze->param("influence")->text == "HEAD");  // NECK read as HEAD (EXPECTATIONS §1, decision)
     CHECK(gaze->param("offsetDirection")->text == "NONE");
     CHECK(gaze->number("offsetAngle", 1) == 0.0);
     CHECK(gaze->param("target")->text == "bluebox");
@@ -288,7 +288,7 @@ TEST_SUITE("markup") {
     CHECK(r.doc.blocks[0].dialect == "draft1");
     CHECK(r.count("DIALECT_DRAFT1") == 2);  // no namespace; gaze type/modality (once for two gazes)
     const Behavior* g = r.beh("gaze2");
-    CHECK(g->param("influence")->text == "NECK");
+    CHECK(g->param("influence")->text == "HEAD");  // modality NECK read as HEAD (decision)
     auto v = readConformance("realizertester/viennadraft/core/testspeechgestures.xml");
     CHECK(v.feedbackCount() == 0);
     CHECK(v.count("DIALECT_VIENNA") >= 3);  // namespace, <tm>, raw text, type=
