@@ -1,7 +1,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <new>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "body/dual_quat.h"
@@ -74,7 +76,33 @@ TEST_CASE("dqsKeepsTheVolumeOfATwistedJointWhereLbsCollapsesIt") {
   }
 }
 
-TEST_CASE("skinningKernelsMatchAScalarReferenceForEveryInfluenceCount") {
+// Runs `body` once per SIMD level this build and CPU offer (SSE2 and, where the CPU has it,
+// AVX2), restoring the level that was active.
+template <class F>
+void forEachSimdLevel(F&& body) {
+  const SimdLevel saved = simdLevel();
+  for (SimdLevel level : availableSimdLevels()) {
+    REQUIRE(setSimdLevel(level));
+    CAPTURE(simdLevelName(level));
+    body(level);
+  }
+  REQUIRE(setSimdLevel(saved));
+}
+
+TEST_CASE("simdLevelsAreListedAndOnlyListedLevelsCanBeForced") {
+  const auto levels = availableSimdLevels();
+  REQUIRE(!levels.empty());
+  MESSAGE("body SIMD levels: ", levels.size(), ", active ", std::string(simdLevelName(simdLevel())));
+  bool active_listed = false;
+  for (SimdLevel l : levels) active_listed = active_listed || l == simdLevel();
+  CHECK(active_listed);
+#if defined(__SSE2__)
+  CHECK(levels.front() == SimdLevel::kSse2);
+  CHECK_FALSE(setSimdLevel(SimdLevel::kScalar));  // not a kernel of SSE2 builds
+#endif
+}
+
+TEST_CASE("skinningKernelsMatchAScalarReferenceForEveryInfluenceCountAndSimdLevel") {
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   const int joints = 12;
@@ -86,40 +114,60 @@ TEST_CASE("skinningKernelsMatchAScalarReferenceForEveryInfluenceCount") {
     dqs[j] = DualQuat::fromRigid(q, t);
     mats[j] = toMatrix(dqs[j]);
   }
-  for (int k = 1; k <= kMaxSkinInfluences; ++k) {
-    const std::size_t n = 37;  // not a multiple of 4: exercises the tails
-    std::vector<glm::vec3> pos(n), nrm(n);
-    std::vector<std::uint16_t> idx(n * k);
-    std::vector<float> w(n * k);
-    for (std::size_t v = 0; v < n; ++v) {
-      pos[v] = {u(rng), u(rng), u(rng)};
-      nrm[v] = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
-      float sum = 0.0f;
-      for (int i = 0; i < k; ++i) {
-        idx[v * k + i] = static_cast<std::uint16_t>(rng() % joints);
-        w[v * k + i] = 0.1f + std::fabs(u(rng));
-        sum += w[v * k + i];
+  // The matrices at a 32-byte boundary and at 16 mod 32 (the AVX2 LBS kernel pairs columns
+  // differently for each).
+  alignas(64) static unsigned char storage[(joints + 1) * sizeof(glm::mat4)];
+  for (std::size_t offset : {std::size_t{0}, std::size_t{16}}) {
+    glm::mat4* placed = reinterpret_cast<glm::mat4*>(storage + offset);
+    for (int j = 0; j < joints; ++j) new (placed + j) glm::mat4(mats[j]);
+    const std::span<const glm::mat4> mat_span(placed, joints);
+    for (int k = 1; k <= kMaxSkinInfluences; ++k) {
+      // Vertex counts below, between and above the 4- and 8-vertex groups: every tail path.
+      for (std::size_t n : {1, 3, 5, 7, 13, 37, 61}) {
+        CAPTURE(offset);
+        CAPTURE(k);
+        CAPTURE(n);
+        std::vector<glm::vec3> pos(n), nrm(n);
+        std::vector<std::uint16_t> idx(n * k);
+        std::vector<float> w(n * k);
+        for (std::size_t v = 0; v < n; ++v) {
+          pos[v] = {u(rng), u(rng), u(rng)};
+          nrm[v] = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+          float sum = 0.0f;
+          for (int i = 0; i < k; ++i) {
+            idx[v * k + i] = static_cast<std::uint16_t>(rng() % joints);
+            w[v * k + i] = 0.1f + std::fabs(u(rng));
+            sum += w[v * k + i];
+          }
+          for (int i = 0; i < k; ++i) w[v * k + i] /= sum;
+        }
+        REQUIRE(validateInfluences(idx, joints));
+        forEachSimdLevel([&](SimdLevel) {
+          std::vector<glm::vec3> op(n), on(n), dp(n), dn(n), op_only(n), dp_only(n);
+          REQUIRE(SkinningJob{k, mat_span, idx, w, pos, nrm, op, on}.run());
+          REQUIRE(DqSkinningJob{k, dqs, idx, w, pos, nrm, dp, dn}.run());
+          REQUIRE(SkinningJob{k, mat_span, idx, w, pos, {}, op_only, {}}.run());  // no normals
+          REQUIRE(DqSkinningJob{k, dqs, idx, w, pos, {}, dp_only, {}}.run());
+          for (std::size_t v = 0; v < n; ++v) {
+            glm::mat4 m(0.0f);
+            DualQuat b = dqs[idx[v * k]] * w[v * k];
+            for (int i = 0; i < k; ++i) m += mats[idx[v * k + i]] * w[v * k + i];
+            for (int i = 1; i < k; ++i) {
+              const DualQuat& q = dqs[idx[v * k + i]];
+              const float s = glm::dot(q.real, dqs[idx[v * k]].real) < 0 ? -1.0f : 1.0f;
+              b = b + q * (s * w[v * k + i]);
+            }
+            b = normalize(b);
+            const glm::vec3 ref_p = glm::vec3(m * glm::vec4(pos[v], 1));
+            CHECK(glm::length(op[v] - ref_p) < 1e-4f);
+            CHECK(glm::length(op_only[v] - ref_p) < 1e-4f);
+            CHECK(glm::length(on[v] - glm::mat3(m) * nrm[v]) < 1e-4f);
+            CHECK(glm::length(dp[v] - transformPoint(b, pos[v])) < 1e-4f);
+            CHECK(glm::length(dp_only[v] - transformPoint(b, pos[v])) < 1e-4f);
+            CHECK(glm::length(dn[v] - transformVector(b, nrm[v])) < 1e-4f);
+          }
+        });
       }
-      for (int i = 0; i < k; ++i) w[v * k + i] /= sum;
-    }
-    REQUIRE(validateInfluences(idx, joints));
-    std::vector<glm::vec3> op(n), on(n), dp(n), dn(n);
-    REQUIRE(SkinningJob{k, mats, idx, w, pos, nrm, op, on}.run());
-    REQUIRE(DqSkinningJob{k, dqs, idx, w, pos, nrm, dp, dn}.run());
-    for (std::size_t v = 0; v < n; ++v) {
-      glm::mat4 m(0.0f);
-      DualQuat b = dqs[idx[v * k]] * w[v * k];
-      for (int i = 0; i < k; ++i) m += mats[idx[v * k + i]] * w[v * k + i];
-      for (int i = 1; i < k; ++i) {
-        const DualQuat& q = dqs[idx[v * k + i]];
-        const float s = glm::dot(q.real, dqs[idx[v * k]].real) < 0 ? -1.0f : 1.0f;
-        b = b + q * (s * w[v * k + i]);
-      }
-      b = normalize(b);
-      CHECK(glm::length(op[v] - glm::vec3(m * glm::vec4(pos[v], 1))) < 1e-4f);
-      CHECK(glm::length(on[v] - glm::mat3(m) * nrm[v]) < 1e-4f);
-      CHECK(glm::length(dp[v] - transformPoint(b, pos[v])) < 1e-4f);
-      CHECK(glm::length(dn[v] - transformVector(b, nrm[v])) < 1e-4f);
     }
   }
 }
@@ -159,6 +207,56 @@ TEST_CASE("morphAddsWeightedDenseAndSparseDeltas") {
   const MorphTargetView bad[] = {{bad_idx, sparse_d, {}}};
   const float one[] = {1.0f};
   CHECK_FALSE(MorphJob{base, base_n, bad, one, out, out_n}.validate());
+}
+
+TEST_CASE("morphMatchesAScalarReferenceAtEverySimdLevel") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  // Vertex counts around the SSE2 chunk (16 floats) and the AVX2 block (2,048 floats = 682.7
+  // vertices); target counts around the groups of 4 and past one fused pass (64).
+  for (std::size_t n : {1, 5, 683, 1367}) {
+    for (std::size_t targets : {0, 1, 3, 5, 17, 70}) {
+      CAPTURE(n);
+      CAPTURE(targets);
+      std::vector<glm::vec3> base(n), base_n(n);
+      for (auto& p : base) p = {u(rng), u(rng), u(rng)};
+      for (auto& p : base_n) p = {u(rng), u(rng), u(rng)};
+      std::vector<std::vector<glm::vec3>> dp(targets), dn(targets);
+      std::vector<std::vector<std::uint32_t>> sparse(targets);
+      std::vector<MorphTargetView> views;
+      std::vector<float> weights;
+      for (std::size_t t = 0; t < targets; ++t) {
+        const bool is_sparse = t % 5 == 4;
+        const std::size_t m = is_sparse ? (n + 2) / 3 : n;
+        for (std::size_t i = 0; i < m; ++i) {
+          if (is_sparse) sparse[t].push_back(static_cast<std::uint32_t>((i * 3) % n));
+          dp[t].push_back(glm::vec3(u(rng), u(rng), u(rng)) * 0.1f);
+          dn[t].push_back(glm::vec3(u(rng), u(rng), u(rng)) * 0.1f);
+        }
+        views.push_back({sparse[t], dp[t], t % 3 == 2 ? std::span<const glm::vec3>() : dn[t]});
+        weights.push_back(t % 7 == 6 ? 0.0f : u(rng));  // some inactive targets
+      }
+      std::vector<glm::vec3> ref = base, ref_n = base_n;
+      for (std::size_t t = 0; t < targets; ++t) {
+        if (weights[t] == 0.0f) continue;
+        for (std::size_t i = 0; i < dp[t].size(); ++i) {
+          const std::size_t v = sparse[t].empty() ? i : sparse[t][i];
+          ref[v] += dp[t][i] * weights[t];
+          if (!views[t].normal_deltas.empty()) ref_n[v] += dn[t][i] * weights[t];
+        }
+      }
+      forEachSimdLevel([&](SimdLevel) {
+        std::vector<glm::vec3> out(n), out_n(n), out_only(n);
+        REQUIRE(MorphJob{base, base_n, views, weights, out, out_n}.run());
+        REQUIRE(MorphJob{base, {}, views, weights, out_only, {}}.run());
+        for (std::size_t v = 0; v < n; ++v) {
+          CHECK(glm::length(out[v] - ref[v]) < 1e-5f);
+          CHECK(glm::length(out_only[v] - ref[v]) < 1e-5f);
+          CHECK(glm::length(out_n[v] - ref_n[v]) < 1e-5f);
+        }
+      });
+    }
+  }
 }
 
 TEST_CASE("quantisedMorphTargetsStayWithinATenthOfAMillimetreOfFloat") {
