@@ -513,6 +513,7 @@ struct SkinSetup {
 };
 
 void BM_SkinLBS(benchmark::State& state) {
+  state.SetLabel(simdLevelName(simdLevel()));  // ANIMA_SIMD=sse2 forces the fallback
   SkinSetup s(static_cast<std::size_t>(state.range(0)));
   SkinningJob job{4, s.mats, s.idx, s.w, s.pos, s.nrm, s.out_pos, s.out_nrm};
   for (auto _ : state) {
@@ -545,6 +546,7 @@ void BM_SkinLBS_Naive(benchmark::State& state) {
 BENCHMARK(BM_SkinLBS_Naive)->Arg(10000);
 
 void BM_SkinDQS(benchmark::State& state) {
+  state.SetLabel(simdLevelName(simdLevel()));  // ANIMA_SIMD=sse2 forces the fallback
   SkinSetup s(static_cast<std::size_t>(state.range(0)));
   DqSkinningJob job{4, s.dqs, s.idx, s.w, s.pos, s.nrm, s.out_pos, s.out_nrm};
   for (auto _ : state) {
@@ -610,6 +612,7 @@ struct MorphSetup {
 };
 
 void BM_Morph16(benchmark::State& state) {
+  state.SetLabel(simdLevelName(simdLevel()));  // ANIMA_SIMD=sse2 forces the fallback
   MorphSetup m(static_cast<std::size_t>(state.range(0)));
   MorphJob job{m.base, m.base_n, m.views, m.weights, m.out, m.out_n};
   for (auto _ : state) {
@@ -623,6 +626,7 @@ BENCHMARK(BM_Morph16)->Arg(3000);
 
 // The same targets quantised to int16 once (QuantizedMorphTargets), the runtime representation.
 void BM_Morph16Int16(benchmark::State& state) {
+  state.SetLabel(simdLevelName(simdLevel()));  // ANIMA_SIMD=sse2 forces the fallback
   MorphSetup m(static_cast<std::size_t>(state.range(0)));
   QuantizedMorphTargets q;
   if (!quantizeMorphTargets(m.views, m.base.size(), q)) state.SkipWithError("quantize failed");
