@@ -9,22 +9,32 @@ constexpr double kEps = 1e-9;
 }
 
 double Composer::plannedEnd() const {
-  double end = 0.0;
-  for (const auto& p : plans_)
-    if (started(p)) end = std::max(end, p.end_s);
+  double end = ended_end_s_;
+  for (size_t i : active_)
+    if (started(plans_[i])) end = std::max(end, plans_[i].end_s);
   return end;
+}
+
+void Composer::pruneActive(double now_s) {
+  std::erase_if(active_, [&](size_t i) {
+    const BlockPlan& p = plans_[i];
+    if (started(p) && p.end_s > now_s + kEps) return false;
+    if (started(p)) ended_end_s_ = std::max(ended_end_s_, p.end_s);
+    return true;
+  });
 }
 
 const BlockPlan* Composer::submit(std::shared_ptr<const markup::Block> block, const std::string& file,
                                   double submitted_s, markup::Diagnostics& diagnostics) {
   const markup::Block& b = *block;
+  pruneActive(submitted_s);
   double start = submitted_s;
   markup::Composition composition = b.composition;
   if (b.compose_by_priority) {
     bool any_running = false;
     int highest = 0;
-    for (const auto& p : plans_) {
-      if (!started(p) || p.end_s <= submitted_s + kEps) continue;
+    for (size_t i : active_) {
+      const BlockPlan& p = plans_[i];
       highest = any_running ? std::max(highest, p.block->priority) : p.block->priority;
       any_running = true;
     }
@@ -32,9 +42,9 @@ const BlockPlan* Composer::submit(std::shared_ptr<const markup::Block> block, co
                   : b.priority > highest               ? markup::Composition::Replace
                                                        : markup::Composition::Append;
   }
-  for (const auto& p : plans_) {
-    bool active = started(p) && p.end_s > submitted_s + kEps;
-    if (active && p.block->id == b.id && composition != markup::Composition::Replace) {
+  for (size_t i : active_) {
+    const BlockPlan& p = plans_[i];
+    if (p.block->id == b.id && composition != markup::Composition::Replace) {
       diagnostics.report(markup::Severity::Error, markup::BmlWarning::PARSING_FAILURE, {}, file, b.pos,
                          "block id '" + b.id + "' is already used by a pending or running block; block dropped", b.id);
       return nullptr;
@@ -44,8 +54,8 @@ const BlockPlan* Composer::submit(std::shared_ptr<const markup::Block> block, co
     case markup::Composition::Merge: break;
     case markup::Composition::Append: start = std::max(submitted_s, plannedEnd()); break;
     case markup::Composition::Replace:
-      for (auto& p : plans_) {
-        if (!started(p) || p.end_s <= submitted_s + kEps) continue;
+      for (size_t i : active_) {
+        BlockPlan& p = plans_[i];
         p.revoked = p.start_s > submitted_s + kEps;  // planned but not started: it never will
         p.end_s = submitted_s;
         p.status = BlockStatus::Interrupted;
@@ -77,6 +87,7 @@ const BlockPlan* Composer::submit(std::shared_ptr<const markup::Block> block, co
   plan.end_s = start + plan.planned_end_s;
   plan.status = BlockStatus::Done;
   plans_.push_back(std::move(plan));
+  active_.push_back(plans_.size() - 1);
   return &plans_.back();
 }
 

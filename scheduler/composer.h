@@ -29,9 +29,15 @@ class Composer {
   double plannedEnd() const;
 
  private:
+  void pruneActive(double now_s);
+
   const SpeechTiming& speech_;
   const Scene& scene_;
   std::vector<BlockPlan> plans_;
+  // Indices of plans that had not ended at the latest submission: the only ones composition
+  // looks at, so a long run does not rescan its whole history per block.
+  std::vector<size_t> active_;
+  double ended_end_s_ = 0.0;  // the latest end among plans no longer active
   int sequence_ = 0;
 };
 
