@@ -117,6 +117,11 @@ class BlockSolver {
   std::vector<BehaviorState> state_;
   std::vector<bool> constraint_dropped_;
   std::unordered_map<std::string, int> index_;
+  // Node that bare times are relative to: the block start, or for Greta documents (negative
+  // start times) a free origin placed as early as every point >= the block start allows, so the
+  // block shifts instead of dropping what lies before 0 (bml-1.0.md §7, §12).
+  int origin_ = 0;
+  bool shiftsToOrigin() const { return b_.dialect == "mindmakers"; }
 };
 
 void BlockSolver::prepare() {
@@ -200,7 +205,7 @@ bool BlockSolver::cascade() {
         }
         const auto& ref = bind.ref;
         if (ref.isBlockStart()) {
-          if (ref.offset_s < 0) {
+          if (ref.offset_s < 0 && !shiftsToOrigin()) {
             drop(static_cast<int>(i), BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, bind.pos,
                  beh.id + ":" + bind.sync + " lies before the block start; behaviour dropped");
             break;
@@ -253,7 +258,7 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, bool& is_absolute, double& a
   absolute_s = 0.0;
   if (ref.isBlockStart()) {
     is_absolute = true;
-    return 0;
+    return origin_;
   }
   if (!ref.block.empty() && ref.block != b_.id) {
     std::optional<double> t = ctx_.external ? ctx_.external(ref) : std::nullopt;
@@ -270,6 +275,11 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, bool& is_absolute, double& a
 }
 
 void BlockSolver::buildHard(ConstraintGraph& g) {
+  origin_ = 0;
+  if (shiftsToOrigin()) {
+    origin_ = g.addNode();
+    g.addEdge(0, origin_, 0.0, ConstraintGraph::kNoOwner);
+  }
   for (size_t i = 0; i < state_.size(); ++i) {
     BehaviorState& st = state_[i];
     if (st.dropped) continue;
@@ -391,11 +401,11 @@ bool BlockSolver::dropForCycle(const std::vector<int>& owners) {
   int victim = -1;
   // 1. A non-required behaviour whose own timing attributes are on the cycle (latest first).
   for (int o : owners)
-    if (o < 2 * n && (o & 1) && !b_.behaviors[o / 2].required) victim = std::max(victim, o / 2);
+    if (o >= 0 && o < 2 * n && (o & 1) && !b_.behaviors[o / 2].required) victim = std::max(victim, o / 2);
   // 2. A non-required behaviour whose phases are on the cycle.
   if (victim < 0)
     for (int o : owners)
-      if (o < 2 * n && !b_.behaviors[o / 2].required) victim = std::max(victim, o / 2);
+      if (o >= 0 && o < 2 * n && !b_.behaviors[o / 2].required) victim = std::max(victim, o / 2);
   if (victim >= 0) {
     drop(victim, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, b_.behaviors[victim].pos,
          b_.behaviors[victim].id + ": its timing contradicts other constraints of block " + b_.id +

@@ -247,3 +247,37 @@ TEST_CASE("longChainOfReferencesIsSolvedExactly") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("scheduler") {
+
+TEST_CASE("gretaNegativeStartShiftsTheBlockInsteadOfDropping") {
+  markup::Block b;
+  b.dialect = "mindmakers";
+  auto g = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
+  bind(g, "start", blockAt(-1.0));
+  bind(g, "end", blockAt(1.0));
+  auto h = behavior("h1", markup::BehaviorType::Head, "NOD");
+  bind(h, "start", blockAt(0.0));
+  b.behaviors.push_back(g);
+  b.behaviors.push_back(h);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  CHECK(s.diags.size() == 0);
+  CHECK(s.at("g1", "start") == doctest::Approx(0.0));
+  CHECK(s.at("g1", "end") == doctest::Approx(2.0));
+  CHECK(s.at("h1", "start") == doctest::Approx(1.0));
+}
+
+TEST_CASE("bml10NegativeStartIsDropped") {
+  markup::Block b;
+  auto g = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
+  bind(g, "start", blockAt(-1.0));
+  b.behaviors.push_back(g);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  CHECK(s.plan.behaviors.empty());
+  REQUIRE(s.diags.size() == 1);
+  CHECK(s.diags.items()[0].bml_type == markup::BmlWarning::IMPOSSIBLE_TO_SCHEDULE);
+}
+
+}  // TEST_SUITE
