@@ -215,11 +215,38 @@ struct PairTerm {
   float scale;               // one weight unit, as a multiple of a delta unit x its step
 };
 
+#if defined(ANIMA_HAVE_AVX2)
+// AVX2 form of accumulatePairs: vpmaddwd on sixteen int16 (eight pairs) at a time, FMA into eight
+// float lanes, 64 floats per chunk. Returns how many floats it did (a multiple of 64).
+ANIMA_AVX2 std::size_t accumulatePairsAvx2(const float* src, const PairTerm* terms, std::size_t count,
+                                           float* out, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 64 <= n; i += 64) {
+    __m256 a[8];
+    for (int k = 0; k < 8; ++k) a[k] = _mm256_loadu_ps(src + i + 8 * k);
+    for (std::size_t p = 0; p < count; ++p) {
+      const PairTerm& t = terms[p];
+      const __m256i c8 = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint16_t>(t.c[0]) |
+                                                            (static_cast<std::uint32_t>(static_cast<std::uint16_t>(t.c[1])) << 16)));
+      const __m256 scale8 = _mm256_set1_ps(t.scale);
+      const __m256i* q = reinterpret_cast<const __m256i*>(t.data + i * 2);
+      for (int k = 0; k < 8; ++k)
+        a[k] = _mm256_fmadd_ps(scale8, _mm256_cvtepi32_ps(_mm256_madd_epi16(_mm256_loadu_si256(q + k), c8)), a[k]);
+    }
+    for (int k = 0; k < 8; ++k) _mm256_storeu_ps(out + i + 8 * k, a[k]);
+  }
+  return i;
+}
+#endif
+
 // out[i] = src[i] + sum_p scale_p * (c0 q0[i] + c1 q1[i]) for i < n floats: the sum over pairs
-// runs in registers for each chunk of 32 floats, so the output is written once.
+// runs in registers for each chunk of 32 floats (64 with AVX2), so the output is written once.
 void accumulatePairs(const float* src, const PairTerm* terms, std::size_t count, float* out,
                      std::size_t n) {
   std::size_t i = 0;
+#if defined(ANIMA_HAVE_AVX2)
+  if (simdLevel() == SimdLevel::kAvx2) i = accumulatePairsAvx2(src, terms, count, out, n);
+#endif
 #if defined(__SSE2__)
   for (; i + 32 <= n; i += 32) {
     __m128 a[8];

@@ -286,17 +286,20 @@ TEST_CASE("quantisedMorphTargetsStayWithinATenthOfAMillimetreOfFloat") {
   CHECK(q.positions.size() == 8 * n * 3 * 2);  // half the bytes of the float deltas
   std::vector<glm::vec3> ref(n), ref_n(n), out(n), out_n(n);
   REQUIRE(MorphJob{base, base_n, views, weights, ref, ref_n}.run());
-  REQUIRE(QuantizedMorphJob{&q, base, base_n, weights, out, out_n}.run());
-  float worst = 0.0f, worst_n = 0.0f;
-  for (std::size_t v = 0; v < n; ++v) {
-    for (int c = 0; c < 3; ++c) {
-      worst = std::max(worst, std::fabs(out[v][c] - ref[v][c]));
-      worst_n = std::max(worst_n, std::fabs(out_n[v][c] - ref_n[v][c]));
+  forEachSimdLevel([&](SimdLevel) {  // the int16 kernel has SSE2 and AVX2 forms
+    std::fill(out.begin(), out.end(), glm::vec3(0.0f));
+    REQUIRE(QuantizedMorphJob{&q, base, base_n, weights, out, out_n}.run());
+    float worst = 0.0f, worst_n = 0.0f;
+    for (std::size_t v = 0; v < n; ++v) {
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::fabs(out[v][c] - ref[v][c]));
+        worst_n = std::max(worst_n, std::fabs(out_n[v][c] - ref_n[v][c]));
+      }
     }
-  }
-  MESSAGE("quantised morph error: positions ", worst, " m, normals ", worst_n);
-  CHECK(worst < 1e-4f);
-  CHECK(worst_n < 1e-3f);
+    MESSAGE("quantised morph error: positions ", worst, " m, normals ", worst_n);
+    CHECK(worst < 1e-4f);
+    CHECK(worst_n < 1e-3f);
+  });
   // An odd target count pairs the last target with nothing.
   std::vector<float> w15(weights.begin(), weights.begin() + 15);
   REQUIRE(quantizeMorphTargets(std::span(views).first(15), n, q));
