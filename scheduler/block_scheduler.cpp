@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
 
 #include "scheduler/constraint_graph.h"
 #include "scheduler/lexicon.h"
@@ -95,8 +94,9 @@ class BlockSolver {
   bool channelConflicts(const std::vector<double>& t);
   int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
   int findBehavior(std::string_view id) const {
-    auto it = index_.find(std::string(id));
-    return it == index_.end() ? -1 : it->second;
+    auto it = std::lower_bound(index_.begin(), index_.end(), id,
+                               [](const std::pair<std::string_view, int>& e, std::string_view k) { return e.first < k; });
+    return it == index_.end() || it->first != id ? -1 : it->second;
   }
   int keyIndex(int beh, std::string_view key) const {
     const auto& keys = state_[beh].keys;
@@ -116,7 +116,9 @@ class BlockSolver {
   Owners owners_;
   std::vector<BehaviorState> state_;
   std::vector<bool> constraint_dropped_;
-  std::unordered_map<std::string, int> index_;
+  // Behaviour ids (views into the IR, which outlives the solver) sorted for binary search; the
+  // first behaviour with an id wins, as in the reader.
+  std::vector<std::pair<std::string_view, int>> index_;
   // Node that bare times are relative to: the block start, or for Greta documents (negative
   // start times) a free origin placed as early as every point >= the block start allows, so the
   // block shifts instead of dropping what lies before 0 (bml-1.0.md §7, §12).
@@ -128,9 +130,11 @@ void BlockSolver::prepare() {
   const auto& behs = b_.behaviors;
   state_.resize(behs.size());
   constraint_dropped_.assign(b_.constraints.size(), false);
+  index_.reserve(behs.size());
+  for (size_t i = 0; i < behs.size(); ++i) index_.emplace_back(behs[i].id, static_cast<int>(i));
+  std::stable_sort(index_.begin(), index_.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
   for (size_t i = 0; i < behs.size(); ++i) {
     const auto& beh = behs[i];
-    index_.emplace(beh.id, static_cast<int>(i));
     BehaviorState& st = state_[i];
     const LexiconEntry* lex = findLexiconEntry(beh.type, beh.lexeme);
     if (!lex) {
