@@ -70,6 +70,7 @@ bool ConstraintGraph::predecessorsLoop(int node) const {
 }
 
 bool ConstraintGraph::solve() {
+  watched_ = -1;
   dist_.assign(nodes_, kUnset);
   pred_edge_.assign(nodes_, -1);
   relax_count_.assign(nodes_, 0);
@@ -100,6 +101,10 @@ bool ConstraintGraph::resolveIncremental(int first_new_edge, bool want_cycle) {
     }
   }
   if (queue_.empty()) return true;
+  // One equality (two opposite edges) with one side violated: every raise descends from that
+  // side's target, so a raise of the violated edge's source closes a positive cycle at once.
+  watched_ = -1;
+  if (edges_.size() - static_cast<size_t>(first_new_edge) == 2 && queue_.size() == 1) watched_ = queue_[0];
   relax_count_.assign(nodes_, 0);
   undo_.clear();
   if (run(true, want_cycle)) return true;
@@ -142,7 +147,7 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         int count = ++relax_count_[e.to];
         bool suspicious = count >= 2 && (count & (count - 1)) == 0;
         // The pin test needs no cycle: only when the caller does not want one named.
-        bool pinned = !want_cycle && cand + to_start_[e.to] > kEps;
+        bool pinned = !want_cycle && (cand + to_start_[e.to] > kEps || e.to == watched_);
         if ((e.to == 0 && cand > kEps) || pinned || (suspicious && predecessorsLoop(e.to))) {
           if (want_cycle) extractCycle(e.to);
           return false;

@@ -61,6 +61,7 @@ class ConstraintGraph {
 
   int nodes_ = 0;
   uint64_t work_ = 0;
+  int watched_ = -1;  // see resolveIncremental
   std::vector<Edge> edges_;
   // Per node, the largest weight of an edge back to node 0 (a point pinned to the block
   // start): raising the node past -weight makes the system infeasible at once.
