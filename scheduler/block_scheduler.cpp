@@ -488,6 +488,7 @@ bool BlockSolver::run(BlockPlan& out) {
       out.behaviors.push_back(pb);
     }
     out.planned_end_s = end;
+    out.solver_work = g.work();
     return true;
   }
   diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file, b_.pos,

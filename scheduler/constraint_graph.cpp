@@ -58,9 +58,10 @@ void ConstraintGraph::removeEdgesFrom(int first_edge) {
   }
 }
 
-bool ConstraintGraph::predecessorsLoop(int node) const {
+bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
   int v = node;
-  for (int i = 0; i <= nodes_; ++i) {
+  for (int i = 0; i <= max_steps; ++i) {
+    ++work_;
     int pe = pred_edge_[v];
     if (pe < 0) return false;
     v = edges_[pe].from;
@@ -145,10 +146,14 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         dist_[e.to] = cand;
         pred_edge_[e.to] = ei;
         int count = ++relax_count_[e.to];
-        bool suspicious = count >= 2 && (count & (count - 1)) == 0;
+        // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short (most
+        // conflicts are small cycles), later ones walk the whole graph. A long chain, whose nodes
+        // are raised twice as the pass settles, then costs O(1) per raise, not O(chain).
+        const bool suspicious = count >= 2 && (count & (count - 1)) == 0;
+        const int steps = count == 2 ? std::min(nodes_, 64) : nodes_;
         // The pin test needs no cycle: only when the caller does not want one named.
         bool pinned = !want_cycle && (cand + to_start_[e.to] > kEps || e.to == watched_);
-        if ((e.to == 0 && cand > kEps) || pinned || (suspicious && predecessorsLoop(e.to))) {
+        if ((e.to == 0 && cand > kEps) || pinned || (suspicious && predecessorsLoop(e.to, steps))) {
           if (want_cycle) extractCycle(e.to);
           return false;
         }

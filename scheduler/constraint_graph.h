@@ -40,7 +40,8 @@ class ConstraintGraph {
   bool resolveIncremental(int first_new_edge, bool want_cycle = false);
 
   const std::vector<double>& times() const { return dist_; }
-  // Relaxations performed since the last reset(): a measure of work, for budgets.
+  // Edges scanned and predecessor steps walked since the last reset(): a deterministic measure
+  // of work, for budgets and for tests that the solver stays linear on long chains.
   uint64_t work() const { return work_; }
   const std::vector<int>& cycleOwners() const { return cycle_owners_; }
 
@@ -56,7 +57,7 @@ class ConstraintGraph {
     int pred;
   };
   bool run(bool record_undo, bool want_cycle);
-  bool predecessorsLoop(int node) const;
+  bool predecessorsLoop(int node, int max_steps);
   void extractCycle(int node);
 
   int nodes_ = 0;

@@ -39,6 +39,7 @@ struct BlockPlan {
   bool revoked = false;  // REPLACE came before it started: it never starts
   std::vector<PlannedBehavior> behaviors;  // kept behaviours, document order
   std::vector<SyncTime> syncs;
+  uint64_t solver_work = 0;  // ConstraintGraph::work() of the final solve (a cost measure)
 
   const markup::Behavior& ir(const PlannedBehavior& b) const { return block->behaviors[b.ir_index]; }
   // Block-relative time of beh:key, NaN when there is no such point.

@@ -244,6 +244,10 @@ TEST_CASE("longChainOfReferencesIsSolvedExactly") {
   double len = s.at("g0", "end") - s.at("g0", "start");
   CHECK(len > 0);
   CHECK(s.at("g4999", "start") == doctest::Approx((n - 1) * (len + 0.1)));
+  // Linear work, not quadratic: a bounded number of edge scans and predecessor steps per point
+  // (a FIFO queue, or full predecessor walks at every second raise, cost O(n) per point here).
+  const uint64_t points = static_cast<uint64_t>(n) * 7;
+  CHECK(s.plan.solver_work < 400 * points);  // 156 per point today; the quadratic forms were 40,000
 }
 
 }  // TEST_SUITE
