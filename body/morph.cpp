@@ -7,15 +7,7 @@
 
 #include "body/skinning.h"  // SimdLevel: the kernels follow the same dispatch
 
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
-
-// AVX2 + FMA kernels compiled with a target attribute (no -march needed), picked at run time.
-#if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
-#define ANIMA_HAVE_AVX2 1
-#define ANIMA_AVX2 __attribute__((target("avx2,fma")))
-#endif
+#include "body/detail/simd.h"
 
 namespace anima::body {
 

@@ -13,15 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
-
-// AVX2 + FMA kernels compiled with a target attribute (no -march needed), picked at run time.
-#if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
-#define ANIMA_HAVE_AVX2 1
-#define ANIMA_AVX2 __attribute__((target("avx2,fma")))
-#endif
+#include "body/detail/simd.h"
 
 namespace anima::body {
 
