@@ -125,7 +125,7 @@ std::vector<FeedbackEvent> Session::feedback() const {
         const scheduler::SyncTime& s = p.syncs[pb.first_sync + k];
         double global = std::min(p.start_s + s.time_s, p.end_s);
         push(global, seq, FeedbackKind::SyncPoint,
-             syncPointLine(b.id + ":" + beh.id + ":" + s.key, global - p.start_s, global, who));
+             syncPointLine(b.id + ":" + beh.id + ":" + std::string(s.key), global - p.start_s, global, who));
       }
     }
     push(p.end_s, seq, FeedbackKind::BlockEnd, blockProgressLine(b.id + ":end", p.end_s, character));

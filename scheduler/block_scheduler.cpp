@@ -22,13 +22,55 @@ constexpr uint64_t kSoftWorkBudget = 200'000'000;
 struct Segment {
   double min_s, default_s, max_s;
   int tier;
+  int soft_edge;  // the first of the default's two soft edges in the graph
 };
 
+// Keys and segments of every behaviour live in two flat arrays (Scratch): behaviour b owns
+// keys [first_key, first_key + key_count) and the key_count - 1 segments between them from
+// first_segment on. Key k of a kept behaviour is graph node first_node + k.
 struct BehaviorState {
   bool dropped = false;
-  std::vector<std::string> keys;
-  std::vector<Segment> segments;  // between keys[i] and keys[i+1]
+  uint32_t first_key = 0, key_count = 0, first_segment = 0;
   int first_node = 0;
+};
+
+// "stroke:1" ... "stroke:999": head iterations (repetition is capped at 1000), built once so
+// that keys are views and no block allocates them.
+std::string_view iterationKey(int r) {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k(1000);
+    for (int i = 1; i < 1000; ++i) k[static_cast<size_t>(i)] = "stroke:" + std::to_string(i);
+    return k;
+  }();
+  return keys[static_cast<size_t>(r)];
+}
+
+// key is the sync point ref names ("stroke:2" for sync "stroke", iteration 2), without
+// building the name.
+bool sameKey(std::string_view key, const markup::SyncRef& ref) {
+  if (ref.iteration <= 0) return key == ref.sync;
+  const std::string_view sync = ref.sync;
+  if (key.size() <= sync.size() + 1 || key.substr(0, sync.size()) != sync || key[sync.size()] != ':') return false;
+  int n = 0;
+  for (char c : key.substr(sync.size() + 1)) {
+    if (c < '0' || c > '9' || n > 100'000'000) return false;
+    n = n * 10 + (c - '0');
+  }
+  return n == ref.iteration && key[sync.size() + 1] != '0';
+}
+
+// Working memory of the solver, one per thread, reused block after block so that scheduling
+// does not allocate in the steady state.
+struct Scratch {
+  std::vector<BehaviorState> state;
+  std::vector<std::string_view> keys;
+  std::vector<Segment> segments;
+  std::vector<uint8_t> constraint_dropped;
+  std::vector<std::pair<std::string_view, int>> index;
+  std::vector<size_t> order;
+  std::vector<int> soft;  // soft edges being tried
+  SpeechTimes speech;
+  ConstraintGraph graph;
 };
 
 // Edge owners: behaviour b internal = 2b, behaviour b's own timing attributes = 2b+1,
@@ -80,8 +122,10 @@ void addDialectAliases(const markup::Block& block, const markup::Behavior& beh, 
 
 class BlockSolver {
  public:
-  BlockSolver(std::shared_ptr<const markup::Block> block, const BlockContext& ctx, markup::Diagnostics& diag)
-      : block_(std::move(block)), b_(*block_), ctx_(ctx), diag_(diag), owners_{static_cast<int>(b_.behaviors.size())} {}
+  BlockSolver(std::shared_ptr<const markup::Block> block, const BlockContext& ctx, markup::Diagnostics& diag,
+              Scratch& scratch)
+      : block_(std::move(block)), b_(*block_), ctx_(ctx), diag_(diag), owners_{static_cast<int>(b_.behaviors.size())},
+        x_(scratch), state_(scratch.state) {}
 
   bool run(BlockPlan& out);
 
@@ -89,20 +133,34 @@ class BlockSolver {
   void prepare();
   bool cascade();
   void buildHard(ConstraintGraph& g);
+  void declareSoft(ConstraintGraph& g);
   void addSoft(ConstraintGraph& g);
   bool dropForCycle(const std::vector<int>& owners);
   bool channelConflicts(const std::vector<double>& t);
   int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
   int findBehavior(std::string_view id) const {
-    auto it = std::lower_bound(index_.begin(), index_.end(), id,
+    auto it = std::lower_bound(x_.index.begin(), x_.index.end(), id,
                                [](const std::pair<std::string_view, int>& e, std::string_view k) { return e.first < k; });
-    return it == index_.end() || it->first != id ? -1 : it->second;
+    return it == x_.index.end() || it->first != id ? -1 : it->second;
+  }
+  std::span<const std::string_view> keys(int beh) const {
+    return {x_.keys.data() + state_[beh].first_key, state_[beh].key_count};
   }
   int keyIndex(int beh, std::string_view key) const {
-    const auto& keys = state_[beh].keys;
-    for (size_t i = 0; i < keys.size(); ++i)
-      if (keys[i] == key) return static_cast<int>(i);
+    auto k = keys(beh);
+    for (size_t i = 0; i < k.size(); ++i)
+      if (k[i] == key) return static_cast<int>(i);
     return -1;
+  }
+  int keyIndex(int beh, const markup::SyncRef& ref) const {
+    auto k = keys(beh);
+    for (size_t i = 0; i < k.size(); ++i)
+      if (sameKey(k[i], ref)) return static_cast<int>(i);
+    return -1;
+  }
+  std::span<const Segment> segments(int beh) const {
+    const BehaviorState& st = state_[beh];
+    return {x_.segments.data() + st.first_segment, st.key_count == 0 ? 0 : st.key_count - 1};
   }
   void drop(int b, BmlWarning type, markup::Severity severity, SourcePos pos, std::string message) {
     state_[b].dropped = true;
@@ -114,11 +172,8 @@ class BlockSolver {
   const BlockContext& ctx_;
   markup::Diagnostics& diag_;
   Owners owners_;
-  std::vector<BehaviorState> state_;
-  std::vector<bool> constraint_dropped_;
-  // Behaviour ids (views into the IR, which outlives the solver) sorted for binary search; the
-  // first behaviour with an id wins, as in the reader.
-  std::vector<std::pair<std::string_view, int>> index_;
+  Scratch& x_;
+  std::vector<BehaviorState>& state_;
   // Node that bare times are relative to: the block start, or for Greta documents (negative
   // start times) a free origin placed as early as every point >= the block start allows, so the
   // block shifts instead of dropping what lies before 0 (bml-1.0.md §7, §12).
@@ -128,14 +183,23 @@ class BlockSolver {
 
 void BlockSolver::prepare() {
   const auto& behs = b_.behaviors;
-  state_.resize(behs.size());
-  constraint_dropped_.assign(b_.constraints.size(), false);
-  index_.reserve(behs.size());
-  for (size_t i = 0; i < behs.size(); ++i) index_.emplace_back(behs[i].id, static_cast<int>(i));
-  std::stable_sort(index_.begin(), index_.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+  state_.assign(behs.size(), {});
+  x_.keys.clear();
+  x_.segments.clear();
+  x_.constraint_dropped.assign(b_.constraints.size(), 0);
+  // Behaviour ids (views into the IR, which outlives the solver) sorted for binary search; the
+  // first behaviour with an id wins, as in the reader.
+  x_.index.clear();
+  for (size_t i = 0; i < behs.size(); ++i) x_.index.emplace_back(behs[i].id, static_cast<int>(i));
+  std::stable_sort(x_.index.begin(), x_.index.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+  auto segment = [&](double min_s, double default_s, double max_s, int tier) {
+    x_.segments.push_back({min_s, default_s, max_s, tier, -1});
+  };
   for (size_t i = 0; i < behs.size(); ++i) {
     const auto& beh = behs[i];
     BehaviorState& st = state_[i];
+    st.first_key = static_cast<uint32_t>(x_.keys.size());
+    st.first_segment = static_cast<uint32_t>(x_.segments.size());
     const LexiconEntry* lex = findLexiconEntry(beh.type, beh.lexeme);
     if (!lex) {
       drop(static_cast<int>(i), BmlWarning::CANNOT_CREATE_BEHAVIOR, markup::Severity::Warning, beh.pos,
@@ -149,33 +213,37 @@ void BlockSolver::prepare() {
       continue;
     }
     if (beh.type == BehaviorType::Speech) {
-      SpeechTimes times = ctx_.speech->time(beh);
-      std::vector<size_t> order(beh.markers.size());
+      SpeechTimes& times = x_.speech;
+      ctx_.speech->time(beh, times);
+      auto& order = x_.order;
+      order.resize(beh.markers.size());
       std::iota(order.begin(), order.end(), 0);
       std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t c) { return times.marker_s[a] < times.marker_s[c]; });
-      st.keys.push_back("start");
+      x_.keys.push_back("start");
       double prev = 0.0;
       auto speechSegment = [&](double d) {
         d = std::max(0.0, d);
-        st.segments.push_back({d * kSpeechMinStretch, d, d * kSpeechMaxStretch, kSpeechTier});
+        segment(d * kSpeechMinStretch, d, d * kSpeechMaxStretch, kSpeechTier);
       };
       for (size_t k : order) {
         double t = std::min(times.marker_s[k], times.duration_s);
         speechSegment(t - prev);
         prev = t;
-        st.keys.push_back(beh.markers[k].id);
+        x_.keys.push_back(beh.markers[k].id);
       }
       speechSegment(times.duration_s - prev);
-      st.keys.push_back("end");
+      x_.keys.push_back("end");
+      st.key_count = static_cast<uint32_t>(x_.keys.size()) - st.first_key;
       continue;
     }
     auto points = markup::defaultSyncPoints(beh.type);
     int reps = beh.type == BehaviorType::Head ? headRepetition(beh) : 1;
     for (size_t p = 0; p < points.size(); ++p) {
-      st.keys.emplace_back(points[p]);
+      x_.keys.push_back(points[p]);
       if (points[p] == "stroke")
-        for (int r = 1; r < reps; ++r) st.keys.push_back("stroke:" + std::to_string(r));
+        for (int r = 1; r < reps; ++r) x_.keys.push_back(iterationKey(r));
     }
+    st.key_count = static_cast<uint32_t>(x_.keys.size()) - st.first_key;
     // Segments follow the lexicon's phases; head iterations sit inside the stroke.
     for (size_t p = 0; p + 1 < points.size(); ++p) {
       const PhaseSpec& ph = lex->phases[std::min<size_t>(p, static_cast<size_t>(lex->phase_count - 1))];
@@ -184,10 +252,9 @@ void BlockSolver::prepare() {
         def = std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0)));
       }
       int tier = ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier;
-      st.segments.push_back({ph.min_s, def, ph.max_s, tier});
+      segment(ph.min_s, def, ph.max_s, tier);
       if (points[p] == "stroke")
-        for (int r = 1; r < reps; ++r)
-          st.segments.push_back({lex->cycle_s * 0.25, lex->cycle_s, 1e9, kMotionTier});
+        for (int r = 1; r < reps; ++r) segment(lex->cycle_s * 0.25, lex->cycle_s, 1e9, kMotionTier);
     }
   }
 }
@@ -242,7 +309,7 @@ bool BlockSolver::cascade() {
                beh.id + " refers to " + ref.behavior + ", which was dropped; behaviour dropped");
           break;
         }
-        if (keyIndex(target, ref.syncKey()) < 0) {
+        if (keyIndex(target, ref) < 0) {
           drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, ref.pos,
                beh.id + " refers to " + ref.behavior + ":" + ref.syncKey() + ", which is not a sync point of " +
                    ref.behavior + "; behaviour dropped");
@@ -273,7 +340,7 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, bool& is_absolute, double& a
   }
   int target = findBehavior(ref.behavior);
   if (target < 0 || state_[target].dropped) return -1;
-  int k = keyIndex(target, ref.syncKey());
+  int k = keyIndex(target, ref);
   if (k < 0) return -1;
   return state_[target].first_node + k;
 }
@@ -289,12 +356,13 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
     if (st.dropped) continue;
     int b = static_cast<int>(i);
     st.first_node = g.nodeCount();
-    for (size_t k = 0; k < st.keys.size(); ++k) {
+    for (size_t k = 0; k < st.key_count; ++k) {
       int node = g.addNode();
       g.addEdge(0, node, 0.0, owners_.internal(b));
     }
-    for (size_t k = 0; k < st.segments.size(); ++k) {
-      const Segment& s = st.segments[k];
+    auto segs = segments(b);
+    for (size_t k = 0; k < segs.size(); ++k) {
+      const Segment& s = segs[k];
       int from = st.first_node + static_cast<int>(k);
       g.addEdge(from, from + 1, s.min_s, owners_.internal(b));
       if (s.max_s < 1e8) g.addEdge(from + 1, from, -s.max_s, owners_.internal(b));
@@ -313,7 +381,7 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
     }
   }
   for (size_t c = 0; c < b_.constraints.size(); ++c) {
-    if (constraint_dropped_[c]) continue;
+    if (x_.constraint_dropped[c]) continue;
     const auto& con = b_.constraints[c];
     struct Term {
       int node;
@@ -358,43 +426,51 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
   }
 }
 
+// Every phase default as a soft equality, declared with the hard edges so the graph's rows
+// are built once; tier by tier, then behaviour and segment order, the order addSoft() tries
+// them in.
+void BlockSolver::declareSoft(ConstraintGraph& g) {
+  for (int tier = 0; tier < kTierCount; ++tier)
+    for (size_t i = 0; i < state_.size(); ++i) {
+      const BehaviorState& st = state_[i];
+      if (st.dropped || st.key_count == 0) continue;
+      Segment* segs = x_.segments.data() + st.first_segment;
+      for (uint32_t k = 0; k + 1 < st.key_count; ++k) {
+        if (segs[k].tier != tier) continue;
+        int from = st.first_node + static_cast<int>(k);
+        segs[k].soft_edge = g.addSoftEquality(from + 1, from, segs[k].default_s, owners_.internal(static_cast<int>(i)));
+      }
+    }
+}
+
 void BlockSolver::addSoft(ConstraintGraph& g) {
   // Per tier: all segments of the tier at once (the usual case: they fit, one pass over the
   // graph); on a conflict per behaviour, then per segment for the behaviours that conflict. A
-  // segment whose default does not fit stays flexible. The retries are bounded by a work budget
-  // so that a huge conflicting document still finishes: past it, defaults that do not fit at
-  // once are left flexible.
-  auto addSegments = [&](size_t i, int tier) {
-    const BehaviorState& st = state_[i];
-    int count = 0;
-    for (size_t k = 0; k < st.segments.size(); ++k) {
-      if (st.segments[k].tier != tier) continue;
-      int from = st.first_node + static_cast<int>(k);
-      g.addEquality(from + 1, from, st.segments[k].default_s, owners_.internal(static_cast<int>(i)));
-      ++count;
-    }
-    return count;
+  // segment whose default does not fit stays flexible. The outcome is the one of trying each
+  // segment alone in order (a set that fits as a whole fits one by one); the grouping only
+  // saves work. The retries are bounded by a work budget so that a huge conflicting document
+  // still finishes: past it, defaults that do not fit at once are left flexible.
+  // Segments that mayFit() rules out are skipped: they would fail alone, so also after the
+  // segments accepted before them. The outcome is unchanged and a tier is usually tried once.
+  std::vector<int>& soft = x_.soft;
+  auto collect = [&](size_t i, int tier) {
+    for (const Segment& seg : segments(static_cast<int>(i)))
+      if (seg.tier == tier && g.mayFit(seg.soft_edge)) soft.push_back(seg.soft_edge);
   };
   for (int tier = 0; tier < kTierCount; ++tier) {
-    int mark = g.edgeCount();
+    soft.clear();
     for (size_t i = 0; i < state_.size(); ++i)
-      if (!state_[i].dropped) addSegments(i, tier);
-    if (g.edgeCount() == mark || g.resolveIncremental(mark)) continue;
-    g.removeEdgesFrom(mark);
+      if (!state_[i].dropped) collect(i, tier);
+    if (soft.empty() || g.enable(soft)) continue;
     for (size_t i = 0; i < state_.size(); ++i) {
-      const BehaviorState& st = state_[i];
-      if (st.dropped || g.work() > kSoftWorkBudget) continue;
-      int m = g.edgeCount();
-      int count = addSegments(i, tier);
-      if (count == 0 || g.resolveIncremental(m)) continue;
-      g.removeEdgesFrom(m);
-      if (count == 1) continue;
-      for (size_t k = 0; k < st.segments.size() && g.work() <= kSoftWorkBudget; ++k) {
-        if (st.segments[k].tier != tier) continue;
-        int from = st.first_node + static_cast<int>(k);
-        int m2 = g.edgeCount();
-        g.addEquality(from + 1, from, st.segments[k].default_s, owners_.internal(static_cast<int>(i)));
-        if (!g.resolveIncremental(m2)) g.removeEdgesFrom(m2);
+      if (state_[i].dropped || g.work() > kSoftWorkBudget) continue;
+      soft.clear();
+      collect(i, tier);
+      if (soft.empty() || g.enable(soft) || soft.size() == 1) continue;
+      for (const Segment& seg : segments(static_cast<int>(i))) {
+        if (g.work() > kSoftWorkBudget) break;
+        if (seg.tier != tier || !g.mayFit(seg.soft_edge)) continue;
+        g.enable(std::span<const int>(&seg.soft_edge, 1));
       }
     }
   }
@@ -419,7 +495,7 @@ bool BlockSolver::dropForCycle(const std::vector<int>& owners) {
   // 3. A non-required constraint.
   for (int o : owners) {
     if (o >= 2 * n && !b_.constraints[o - 2 * n].required) {
-      constraint_dropped_[o - 2 * n] = true;
+      x_.constraint_dropped[o - 2 * n] = true;
       diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file,
                    b_.constraints[o - 2 * n].pos, "constraint cannot be satisfied; constraint dropped", b_.id);
       return true;
@@ -434,11 +510,11 @@ bool BlockSolver::channelConflicts(const std::vector<double>& t) {
   for (size_t i = 0; i < state_.size(); ++i) {
     const auto& bi = b_.behaviors[i];
     if (state_[i].dropped || bi.type != BehaviorType::Gaze) continue;
-    double si = t[state_[i].first_node], ei = t[state_[i].first_node + state_[i].keys.size() - 1];
+    double si = t[state_[i].first_node], ei = t[state_[i].first_node + state_[i].key_count - 1];
     for (size_t j = 0; j < i; ++j) {
       const auto& bj = b_.behaviors[j];
       if (state_[j].dropped || bj.type != BehaviorType::Gaze || bj.character != bi.character) continue;
-      double sj = t[state_[j].first_node], ej = t[state_[j].first_node + state_[j].keys.size() - 1];
+      double sj = t[state_[j].first_node], ej = t[state_[j].first_node + state_[j].key_count - 1];
       if (std::min(ei, ej) - std::max(si, sj) > 1e-6) {
         drop(static_cast<int>(i), BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, bi.pos,
              bi.id + " overlaps " + bj.id + " on the same channel; " + bi.id + " dropped");
@@ -456,9 +532,10 @@ bool BlockSolver::run(BlockPlan& out) {
   for (size_t attempt = 0; attempt <= limit; ++attempt) {
     cascade();
     // One graph per thread, reused block after block so its buffers keep their capacity.
-    thread_local ConstraintGraph g;
+    ConstraintGraph& g = x_.graph;
     g.reset();
     buildHard(g);
+    declareSoft(g);
     if (!g.solve()) {
       if (dropForCycle(g.cycleOwners())) continue;
       diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file, b_.pos,
@@ -471,16 +548,17 @@ bool BlockSolver::run(BlockPlan& out) {
     if (channelConflicts(t)) continue;
     out.behaviors.clear();
     out.syncs.clear();
+    out.syncs.reserve(x_.keys.size());
     double end = 0.0;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped) continue;
       PlannedBehavior pb;
       pb.ir_index = static_cast<int>(i);
       pb.first_sync = static_cast<uint32_t>(out.syncs.size());
-      pb.sync_count = static_cast<uint32_t>(state_[i].keys.size());
-      for (size_t k = 0; k < state_[i].keys.size(); ++k) {
+      auto k_names = keys(static_cast<int>(i));
+      for (size_t k = 0; k < k_names.size(); ++k) {
         double v = t[state_[i].first_node + k];
-        out.syncs.push_back({state_[i].keys[k], v});
+        out.syncs.push_back({k_names[k], v});
         end = std::max(end, v);
       }
       addDialectAliases(b_, b_.behaviors[i], out.syncs, pb.first_sync);
@@ -508,14 +586,15 @@ std::vector<std::string> syncKeys(const markup::Behavior& behavior, const Speech
   BlockPlan plan;
   if (!scheduleBlock(shared, ctx, plan, ignored) || plan.behaviors.empty()) return {};
   std::vector<std::string> keys;
-  for (const auto& s : plan.syncs) keys.push_back(s.key);
+  for (const auto& s : plan.syncs) keys.emplace_back(s.key);
   return keys;
 }
 
 bool scheduleBlock(std::shared_ptr<const markup::Block> block, const BlockContext& context, BlockPlan& out,
                    markup::Diagnostics& diagnostics) {
   out.block = block;
-  BlockSolver solver(block, context, diagnostics);
+  thread_local Scratch scratch;
+  BlockSolver solver(block, context, diagnostics, scratch);
   return solver.run(out);
 }
 

@@ -1,86 +1,82 @@
-// Bellman-Ford-Moore (queue-based) longest paths over difference constraints; positive-cycle
-// detection by relaxation count (a node relaxed more than |V| times lies behind a cycle) and,
+// Bellman-Ford longest paths over difference constraints, relaxing in passes over the nodes in
+// index order (Yen 1970); positive-cycle detection by pass count (more than |V| passes) and,
 // earlier, by loops in the predecessor graph (Tarjan 1981).
 #include "scheduler/constraint_graph.h"
 
 #include <algorithm>
-#include <functional>
+#include <bit>
+#include <cmath>
 #include <limits>
 
 namespace anima::scheduler {
 namespace {
 constexpr double kEps = 1e-9;
 constexpr double kUnset = -std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 }  // namespace
 
 void ConstraintGraph::reset() {
-  for (int i = 0; i < nodes_; ++i) out_[static_cast<size_t>(i)].clear();
   nodes_ = 0;
   work_ = 0;
-  edges_.clear();
-  to_start_.clear();
+  for (auto* v : {&from_, &to_, &owner_, &next_, &next_in_, &head_, &tail_, &soft_head_, &in_head_}) v->clear();
+  weight_.clear();
+  latest_.clear();
   dist_.clear();
   pred_edge_.clear();
+  relax_count_.clear();
+  group_.clear();
+  group_off_.clear();
   cycle_owners_.clear();
   addNode();
 }
 
 int ConstraintGraph::addNode() {
-  if (static_cast<size_t>(nodes_) == out_.size()) out_.emplace_back();
-  to_start_.push_back(kUnset);
+  head_.push_back(-1);
+  tail_.push_back(-1);
+  soft_head_.push_back(-1);
+  in_head_.push_back(-1);
+  latest_.push_back(kUnbounded);
+  relax_count_.push_back(0);
+  group_.push_back(nodes_);
+  group_off_.push_back(0.0);
+  const size_t words = static_cast<size_t>(nodes_ / 64 + 1);
+  if (pass_.size() < words) {
+    pass_.resize(words, 0);
+    next_pass_.resize(words, 0);
+  }
   return nodes_++;
-}
-
-int ConstraintGraph::addEdge(int from, int to, double weight_s, int owner) {
-  edges_.push_back({from, to, weight_s, owner});
-  out_[static_cast<size_t>(from)].push_back(static_cast<int>(edges_.size()) - 1);
-  if (to == 0 && from != 0) to_start_[static_cast<size_t>(from)] = std::max(to_start_[static_cast<size_t>(from)], weight_s);
-  return static_cast<int>(edges_.size()) - 1;
-}
-
-void ConstraintGraph::addEquality(int a, int b, double offset_s, int owner) {
-  addEdge(b, a, offset_s, owner);
-  addEdge(a, b, -offset_s, owner);
-}
-
-void ConstraintGraph::removeEdgesFrom(int first_edge) {
-  // Edges are removed newest first, so each is the last of its node's list.
-  bool pins_changed = false;
-  while (static_cast<int>(edges_.size()) > first_edge) {
-    pins_changed = pins_changed || edges_.back().to == 0;
-    out_[static_cast<size_t>(edges_.back().from)].pop_back();
-    edges_.pop_back();
-  }
-  if (pins_changed) {
-    std::fill(to_start_.begin(), to_start_.end(), kUnset);
-    for (const Edge& e : edges_)
-      if (e.to == 0 && e.from != 0) to_start_[e.from] = std::max(to_start_[e.from], e.weight);
-  }
 }
 
 bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
   int v = node;
   for (int i = 0; i <= max_steps; ++i) {
     ++work_;
-    int pe = pred_edge_[v];
+    int pe = pred_edge_[static_cast<size_t>(v)];
     if (pe < 0) return false;
-    v = edges_[pe].from;
+    v = from_[static_cast<size_t>(pe)];
     if (v == node) return true;
   }
   return false;
 }
 
+void ConstraintGraph::clearQueues() {
+  for (int w = pass_lo_; w <= pass_hi_; ++w) pass_[static_cast<size_t>(w)] = 0;
+  for (int w = next_lo_; w <= next_hi_; ++w) next_pass_[static_cast<size_t>(w)] = 0;
+  pass_lo_ = next_lo_ = static_cast<int>(pass_.size());
+  pass_hi_ = next_hi_ = -1;
+}
+
 bool ConstraintGraph::solve() {
-  watched_ = -1;
-  dist_.assign(nodes_, kUnset);
-  pred_edge_.assign(nodes_, -1);
-  relax_count_.assign(nodes_, 0);
-  in_queue_.assign(nodes_, 0);
+  dist_.assign(static_cast<size_t>(nodes_), kUnset);
+  pred_edge_.assign(static_cast<size_t>(nodes_), -1);
+  std::fill(relax_count_.begin(), relax_count_.end(), 0);
   dist_[0] = 0.0;
-  queue_.clear();
-  queue_.push_back(0);
-  in_queue_[0] = 1;
+  clearQueues();
+  push(pass_, pass_lo_, pass_hi_, 0);
+  watched_ = -1;
   bool ok = run(false, true);
+  std::fill(relax_count_.begin(), relax_count_.end(), 0);
+  if (ok) computeLatest();
   // Nodes nothing reaches are unconstrained: place them at the block start.
   if (ok)
     for (auto& d : dist_)
@@ -88,32 +84,162 @@ bool ConstraintGraph::solve() {
   return ok;
 }
 
-bool ConstraintGraph::resolveIncremental(int first_new_edge, bool want_cycle) {
-  dist_.resize(nodes_, 0.0);
-  pred_edge_.resize(nodes_, -1);
-  // Most added constraints already hold in the current solution: nothing to do.
-  queue_.clear();
-  in_queue_.assign(nodes_, 0);
-  for (size_t i = static_cast<size_t>(first_new_edge); i < edges_.size(); ++i) {
-    const Edge& e = edges_[i];
-    if (dist_[e.from] + e.weight > dist_[e.to] + kEps && !in_queue_[e.from]) {
-      in_queue_[e.from] = 1;
-      queue_.push_back(e.from);
+// Latest times: shortest paths to node 0 over the reversed hard edges (t[to] >= t[from] + w
+// gives t[from] <= t[to] - w), in passes over the nodes in decreasing index order, the mirror of
+// run(). The hard system is feasible here, so this settles; should it not within |V| passes, no
+// node is bounded and the tests of mayFit() and run() simply never fire.
+void ConstraintGraph::computeLatest() {
+  std::fill(latest_.begin(), latest_.end(), kUnbounded);
+  latest_[0] = 0.0;
+  clearQueues();
+  push(pass_, pass_lo_, pass_hi_, 0);
+  for (int pass = 0; pass_lo_ <= pass_hi_; ++pass) {
+    if (pass > nodes_) {
+      clearQueues();
+      std::fill(latest_.begin(), latest_.end(), kUnbounded);
+      return;
     }
+    for (int w = pass_hi_; w >= pass_lo_; --w) {
+      uint64_t& word = pass_[static_cast<size_t>(w)];
+      while (word != 0) {
+        const int b = w * 64 + 63 - std::countl_zero(word);
+        word &= ~(uint64_t{1} << (b & 63));
+        const double lb = latest_[static_cast<size_t>(b)];
+        for (int e = in_head_[static_cast<size_t>(b)]; e >= 0; e = next_in_[static_cast<size_t>(e)]) {
+          ++work_;
+          const int a = from_[static_cast<size_t>(e)];
+          const double cand = lb - weight_[static_cast<size_t>(e)];
+          if (cand >= latest_[static_cast<size_t>(a)] - kEps) continue;
+          latest_[static_cast<size_t>(a)] = cand;
+          if (queued(a)) continue;
+          if (a < b)
+            push(pass_, pass_lo_, pass_hi_, a);
+          else
+            push(next_pass_, next_lo_, next_hi_, a);
+        }
+      }
+    }
+    std::swap(pass_, next_pass_);
+    pass_lo_ = next_lo_;
+    pass_hi_ = next_hi_;
+    next_lo_ = static_cast<int>(next_pass_.size());
+    next_hi_ = -1;
   }
-  if (queue_.empty()) return true;
-  // One equality (two opposite edges) with one side violated: every raise descends from that
-  // side's target, so a raise of the violated edge's source closes a positive cycle at once.
-  watched_ = -1;
-  if (edges_.size() - static_cast<size_t>(first_new_edge) == 2 && queue_.size() == 1) watched_ = queue_[0];
-  relax_count_.assign(nodes_, 0);
-  undo_.clear();
-  if (run(true, want_cycle)) return true;
+  pass_lo_ = static_cast<int>(pass_.size());
+  pass_hi_ = -1;
+}
+
+int ConstraintGraph::find(int node) {
+  // Path halving; offsets are summed along the way.
+  while (group_[static_cast<size_t>(node)] != node) {
+    const int parent = group_[static_cast<size_t>(node)];
+    const int grand = group_[static_cast<size_t>(parent)];
+    group_off_[static_cast<size_t>(node)] += group_off_[static_cast<size_t>(parent)];
+    group_[static_cast<size_t>(node)] = grand;
+    node = parent;
+  }
+  return node;
+}
+
+void ConstraintGraph::unite(int a, int b, double offset_s) {
+  const int ra = find(a), rb = find(b);
+  if (ra == rb) return;
+  // After find(), a and b hang directly below their roots.
+  const double oa = a == ra ? 0.0 : group_off_[static_cast<size_t>(a)];
+  const double ob = b == rb ? 0.0 : group_off_[static_cast<size_t>(b)];
+  group_[static_cast<size_t>(ra)] = rb;
+  group_off_[static_cast<size_t>(ra)] = ob + offset_s - oa;
+}
+
+bool ConstraintGraph::mayFit(int soft_edge) {
+  // Edge soft_edge is b->a with weight offset, for t[a] == t[b] + offset.
+  const int a = to_[static_cast<size_t>(soft_edge)], b = from_[static_cast<size_t>(soft_edge)];
+  const int ra = find(a), rb = find(b);
+  if (ra == rb) {
+    const double oa = a == ra ? 0.0 : group_off_[static_cast<size_t>(a)];
+    const double ob = b == rb ? 0.0 : group_off_[static_cast<size_t>(b)];
+    if (std::abs(oa - ob - weight_[static_cast<size_t>(soft_edge)]) > kEps) return false;
+  }
+  for (int e = soft_edge; e < soft_edge + 2; ++e) {
+    const size_t i = static_cast<size_t>(e);
+    if (dist_[static_cast<size_t>(from_[i])] + weight_[i] > latest_[static_cast<size_t>(to_[i])] + kEps) return false;
+  }
+  return true;
+}
+
+bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cycle) {
+  dist_.resize(static_cast<size_t>(nodes_), 0.0);
+  pred_edge_.resize(static_cast<size_t>(nodes_), -1);
+  // Most added constraints already hold in the current solution: nothing to do.
+  int seeds = 0, seed = -1;
+  for (int first : soft_equalities)
+    for (int e = first; e < first + 2; ++e) {
+      const size_t i = static_cast<size_t>(e);
+      const int from = from_[i];
+      next_[i] = soft_head_[static_cast<size_t>(from)];
+      soft_head_[static_cast<size_t>(from)] = e;
+      if (dist_[static_cast<size_t>(from)] + weight_[i] > dist_[static_cast<size_t>(to_[i])] + kEps && !queued(from)) {
+        push(pass_, pass_lo_, pass_hi_, from);
+        ++seeds;
+        seed = from;
+      }
+    }
+  bool ok = true;
+  if (seeds > 0) {
+    // One equality with one side violated: every raise descends from that side's target, so a
+    // raise of the violated edge's source closes a positive cycle at once.
+    watched_ = soft_equalities.size() == 1 && seeds == 1 ? seed : -1;
+    undo_.clear();
+    ok = run(true, want_cycle);
+    // Every raised node is in the undo log: reset its count there instead of over all nodes.
+    for (const Undo& u : undo_) relax_count_[static_cast<size_t>(u.node)] = 0;
+  }
+  if (ok) {
+    for (int first : soft_equalities) unite(to_[static_cast<size_t>(first)], from_[static_cast<size_t>(first)], weight_[static_cast<size_t>(first)]);
+    return true;
+  }
+  clearQueues();
   for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) {
-    dist_[it->node] = it->dist;
-    pred_edge_[it->node] = it->pred;
+    dist_[static_cast<size_t>(it->node)] = it->dist;
+    pred_edge_[static_cast<size_t>(it->node)] = it->pred;
   }
+  // Off again: each edge was pushed onto its source's soft list, so pop in reverse.
+  for (auto it = soft_equalities.rbegin(); it != soft_equalities.rend(); ++it)
+    for (int e = *it + 1; e >= *it; --e) {
+      const size_t i = static_cast<size_t>(e);
+      soft_head_[static_cast<size_t>(from_[i])] = next_[i];
+      next_[i] = -1;
+    }
   return false;
+}
+
+inline bool ConstraintGraph::relax(int e, int u, double du, bool record_undo, bool want_cycle) {
+  const size_t i = static_cast<size_t>(e);
+  const int to = to_[i];
+  const double cand = du + weight_[i];
+  double& dt = dist_[static_cast<size_t>(to)];
+  if (cand <= dt + kEps) return true;
+  if (record_undo) undo_.push_back({to, dt, pred_edge_[static_cast<size_t>(to)]});
+  dt = cand;
+  pred_edge_[static_cast<size_t>(to)] = e;
+  const int count = ++relax_count_[static_cast<size_t>(to)];
+  // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short (most
+  // conflicts are small cycles), later ones walk the whole graph. A long chain, whose nodes are
+  // raised twice as the pass settles, then costs O(1) per raise, not O(chain).
+  const bool suspicious = count >= 2 && (count & (count - 1)) == 0;
+  // The pin test needs no cycle: only when the caller does not want one named.
+  const bool pinned = !want_cycle && (cand > latest_[static_cast<size_t>(to)] + kEps || to == watched_);
+  if ((to == 0 && cand > kEps) || pinned ||
+      (suspicious && predecessorsLoop(to, count == 2 ? std::min(nodes_, 64) : nodes_))) {
+    if (want_cycle) extractCycle(to);
+    return false;
+  }
+  if (queued(to)) return true;
+  if (to > u)
+    push(pass_, pass_lo_, pass_hi_, to);
+  else
+    push(next_pass_, next_lo_, next_hi_, to);
+  return true;
 }
 
 // Relaxation in passes over the nodes in index order (Yen 1970): nodes are created in document
@@ -122,73 +248,63 @@ bool ConstraintGraph::resolveIncremental(int first_new_edge, bool want_cycle) {
 // more than |V| passes, or a loop in the predecessor graph (Tarjan 1981), is a positive cycle.
 bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
   cycle_owners_.clear();
-  std::vector<int>& heap = queue_;  // the current pass, a min-heap of node indices
-  std::vector<int>& next = next_pass_;
-  next.clear();
-  std::make_heap(heap.begin(), heap.end(), std::greater<>());
-  for (int pass = 0; !heap.empty(); ++pass) {
+  for (int pass = 0; pass_lo_ <= pass_hi_; ++pass) {
     if (pass > nodes_) {
-      if (want_cycle) extractCycle(heap.front());
+      if (want_cycle) extractCycle(pass_lo_ * 64 + std::countr_zero(pass_[static_cast<size_t>(pass_lo_)]));
+      clearQueues();
       return false;
     }
-    while (!heap.empty()) {
-      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-      int u = heap.back();
-      heap.pop_back();
-      in_queue_[u] = 0;
-      if (dist_[u] == kUnset) continue;
-      work_ += out_[static_cast<size_t>(u)].size();
-      for (int ei : out_[static_cast<size_t>(u)]) {
-        const Edge& e = edges_[ei];
-        double cand = dist_[u] + e.weight;
-        if (dist_[e.to] != kUnset && cand <= dist_[e.to] + kEps) continue;
-        if (record_undo) undo_.push_back({e.to, dist_[e.to], pred_edge_[e.to]});
-        dist_[e.to] = cand;
-        pred_edge_[e.to] = ei;
-        int count = ++relax_count_[e.to];
-        // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short (most
-        // conflicts are small cycles), later ones walk the whole graph. A long chain, whose nodes
-        // are raised twice as the pass settles, then costs O(1) per raise, not O(chain).
-        const bool suspicious = count >= 2 && (count & (count - 1)) == 0;
-        const int steps = count == 2 ? std::min(nodes_, 64) : nodes_;
-        // The pin test needs no cycle: only when the caller does not want one named.
-        bool pinned = !want_cycle && (cand + to_start_[e.to] > kEps || e.to == watched_);
-        if ((e.to == 0 && cand > kEps) || pinned || (suspicious && predecessorsLoop(e.to, steps))) {
-          if (want_cycle) extractCycle(e.to);
-          return false;
+    // pass_hi_ grows while the pass runs: a raised node ahead of the cursor joins this pass.
+    for (int w = pass_lo_; w <= pass_hi_; ++w) {
+      uint64_t& word = pass_[static_cast<size_t>(w)];
+      while (word != 0) {
+        const int u = w * 64 + std::countr_zero(word);
+        word &= word - 1;
+        const double du = dist_[static_cast<size_t>(u)];
+        if (du == kUnset) continue;
+        for (int e = head_[static_cast<size_t>(u)]; e >= 0; e = next_[static_cast<size_t>(e)]) {
+          ++work_;
+          if (!relax(e, u, du, record_undo, want_cycle)) {
+            clearQueues();
+            return false;
+          }
         }
-        if (in_queue_[e.to]) continue;
-        in_queue_[e.to] = 1;
-        if (e.to > u) {
-          heap.push_back(e.to);
-          std::push_heap(heap.begin(), heap.end(), std::greater<>());
-        } else {
-          next.push_back(e.to);
+        for (int e = soft_head_[static_cast<size_t>(u)]; e >= 0; e = next_[static_cast<size_t>(e)]) {
+          ++work_;
+          if (!relax(e, u, du, record_undo, want_cycle)) {
+            clearQueues();
+            return false;
+          }
         }
       }
     }
-    std::swap(heap, next);
-    std::make_heap(heap.begin(), heap.end(), std::greater<>());
+    std::swap(pass_, next_pass_);
+    pass_lo_ = next_lo_;
+    pass_hi_ = next_hi_;
+    next_lo_ = static_cast<int>(next_pass_.size());
+    next_hi_ = -1;
   }
+  pass_lo_ = static_cast<int>(pass_.size());
+  pass_hi_ = -1;
   return true;
 }
 
 void ConstraintGraph::extractCycle(int node) {
   // Walk back |V| predecessors to be sure to stand on the cycle, then collect it.
   int v = node;
-  for (int i = 0; i < nodes_ && pred_edge_[v] >= 0; ++i) v = edges_[pred_edge_[v]].from;
+  for (int i = 0; i < nodes_ && pred_edge_[static_cast<size_t>(v)] >= 0; ++i)
+    v = from_[static_cast<size_t>(pred_edge_[static_cast<size_t>(v)])];
   int start = v;
-  std::vector<int> owners;
+  cycle_owners_.clear();
   for (int i = 0; i <= nodes_; ++i) {
-    int pe = pred_edge_[v];
+    int pe = pred_edge_[static_cast<size_t>(v)];
     if (pe < 0) break;
-    owners.push_back(edges_[pe].owner);
-    v = edges_[pe].from;
+    cycle_owners_.push_back(owner_[static_cast<size_t>(pe)]);
+    v = from_[static_cast<size_t>(pe)];
     if (v == start) break;
   }
-  std::sort(owners.begin(), owners.end());
-  owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
-  cycle_owners_ = std::move(owners);
+  std::sort(cycle_owners_.begin(), cycle_owners_.end());
+  cycle_owners_.erase(std::unique(cycle_owners_.begin(), cycle_owners_.end()), cycle_owners_.end());
 }
 
 }  // namespace anima::scheduler

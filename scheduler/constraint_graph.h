@@ -1,15 +1,20 @@
 #pragma once
 // A system of difference constraints t[to] >= t[from] + weight, solved for its least solution
-// with t >= t[0] = 0 (longest paths from node 0, Bellman-Ford with a FIFO queue). A positive
-// cycle means the system is infeasible; the solver then returns the cycle's edge owners so the
-// caller can drop the fewest behaviours. Every call is bounded: O(nodes * edges).
+// with t >= t[0] = 0 (longest paths from node 0, Bellman-Ford in index-ordered passes). A
+// positive cycle means the system is infeasible; the solver then returns the cycle's edge
+// owners so the caller can drop the fewest behaviours. Every call is bounded: O(nodes * edges).
 //
 // Equalities are two opposite edges. Node 0 is the block start; every node must be reachable
 // from it (the block scheduler adds t >= block start for each point), or it is left at 0.
-// A graph can be reset() and reused: its buffers keep their capacity, so a realizer that
-// schedules block after block does not allocate in the steady state.
+//
+// Edges are either hard (always present) or soft: a soft edge is declared with the others but
+// stays off until enable() switches it on, and is switched off again when it does not fit. The
+// block scheduler declares every phase default as a soft equality. A graph can be reset() and
+// reused: its buffers keep their capacity, so a realizer that schedules block after block does
+// not allocate in the steady state.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace anima::scheduler {
@@ -25,19 +30,33 @@ class ConstraintGraph {
   int nodeCount() const { return nodes_; }
 
   // t[to] >= t[from] + weight_s. Returns the edge index.
-  int addEdge(int from, int to, double weight_s, int owner);
-  // t[a] == t[b] + offset_s.
-  void addEquality(int a, int b, double offset_s, int owner);
-  void removeEdgesFrom(int first_edge);  // drops edges added at or after first_edge
-  int edgeCount() const { return static_cast<int>(edges_.size()); }
+  int addEdge(int from, int to, double weight_s, int owner) { return add(from, to, weight_s, owner, false); }
+  // t[a] == t[b] + offset_s: edges b->a and a->b. Returns the first of the two edge indices.
+  int addEquality(int a, int b, double offset_s, int owner) {
+    unite(a, b, offset_s);
+    return addPair(a, b, offset_s, owner, false);
+  }
+  // The same, declared soft: off until enable(). Returns its id (the first edge index).
+  int addSoftEquality(int a, int b, double offset_s, int owner) { return addPair(a, b, offset_s, owner, true); }
+  int edgeCount() const { return static_cast<int>(from_.size()); }
 
-  // Least solution from scratch. False on a positive cycle; then cycleOwners() names it.
+  // Least solution from scratch over the hard edges and the soft edges switched on. False on a
+  // positive cycle; then cycleOwners() names it.
   bool solve();
-  // Re-solves after edges were added since the last successful solve, starting from the
-  // previous solution (valid because added constraints only raise the least solution).
-  // On failure the previous solution is restored and the caller should remove the edges;
-  // cycleOwners() is filled only when want_cycle is set.
-  bool resolveIncremental(int first_new_edge, bool want_cycle = false);
+  // Switches the given soft equalities (addSoftEquality() ids, each off until now) on and
+  // re-solves from the previous solution (valid because added constraints only raise the least
+  // solution). On a positive cycle they are switched off again, the previous solution is
+  // restored, and false is returned; cycleOwners() is filled only when want_cycle is set.
+  bool enable(std::span<const int> soft_equalities, bool want_cycle = false);
+  // False when switching the soft equality on is certain to fail: its two points are already
+  // tied by equalities at another distance, or one of its two edges alone would raise a point
+  // past the latest time the hard edges allow it (latest(), computed by solve()). True says
+  // nothing: enable() decides. A cheap test, so that a tier of defaults is not tried as a whole
+  // only to fail. Only after a successful solve().
+  bool mayFit(int soft_equality);
+  // Per node, the latest time the hard edges allow (+infinity when nothing bounds it), as of
+  // the last solve().
+  const std::vector<double>& latest() const { return latest_; }
 
   const std::vector<double>& times() const { return dist_; }
   // Edges scanned and predecessor steps walked since the last reset(): a deterministic measure
@@ -46,31 +65,81 @@ class ConstraintGraph {
   const std::vector<int>& cycleOwners() const { return cycle_owners_; }
 
  private:
-  struct Edge {
-    int from, to;
-    double weight;
-    int owner;
-  };
   struct Undo {
     int node;
     double dist;
     int pred;
   };
+  int addPair(int a, int b, double offset_s, int owner, bool soft) {
+    int first = add(b, a, offset_s, owner, soft);
+    add(a, b, -offset_s, owner, soft);
+    return first;
+  }
+  // Edges are stored by field. A hard edge is linked at the tail of its source's list (so
+  // rows keep insertion order and ties between equal candidates resolve as they would in the
+  // order the markup gave them) and at the head of its target's incoming list; a soft edge is
+  // linked into its source's soft list only while it is on, newest first, so switching off the
+  // edges of a failed enable() is a pop. No adjacency is built and no edge that is off is ever
+  // scanned.
+  int add(int from, int to, double weight_s, int owner, bool soft) {
+    const int e = static_cast<int>(from_.size());
+    from_.push_back(from);
+    to_.push_back(to);
+    weight_.push_back(weight_s);
+    owner_.push_back(owner);
+    next_.push_back(-1);
+    if (soft) {
+      next_in_.push_back(-2);  // marks a soft edge
+    } else {
+      int& tail = tail_[static_cast<size_t>(from)];
+      (tail < 0 ? head_[static_cast<size_t>(from)] : next_[static_cast<size_t>(tail)]) = e;
+      tail = e;
+      next_in_.push_back(in_head_[static_cast<size_t>(to)]);
+      in_head_[static_cast<size_t>(to)] = e;
+    }
+    return e;
+  }
+  void computeLatest();
+  // Rigid groups: points tied by equalities (hard ones and soft ones switched on), as a
+  // union-find with each point's offset from its group's root.
+  int find(int node);
+  void unite(int a, int b, double offset_s);  // t[a] == t[b] + offset_s
   bool run(bool record_undo, bool want_cycle);
+  // Relaxes edge e out of a node at du; false when the system is certainly infeasible.
+  bool relax(int e, int u, double du, bool record_undo, bool want_cycle);
   bool predecessorsLoop(int node, int max_steps);
   void extractCycle(int node);
+  // Node queues of the current and the next pass: bitsets over node indices, with the range of
+  // words that may hold a bit.
+  bool queued(int node) const {
+    const uint64_t bit = uint64_t{1} << (node & 63);
+    return ((pass_[static_cast<size_t>(node >> 6)] | next_pass_[static_cast<size_t>(node >> 6)]) & bit) != 0;
+  }
+  void push(std::vector<uint64_t>& set, int& lo, int& hi, int node) {
+    const int w = node >> 6;
+    set[static_cast<size_t>(w)] |= uint64_t{1} << (node & 63);
+    if (w < lo) lo = w;
+    if (w > hi) hi = w;
+  }
+  void clearQueues();
 
   int nodes_ = 0;
   uint64_t work_ = 0;
-  int watched_ = -1;  // see resolveIncremental
-  std::vector<Edge> edges_;
-  // Per node, the largest weight of an edge back to node 0 (a point pinned to the block
-  // start): raising the node past -weight makes the system infeasible at once.
-  std::vector<double> to_start_;
-  std::vector<std::vector<int>> out_;  // outgoing edge indices per node, in insertion order
+  int watched_ = -1;  // see enable()
+  // Per edge.
+  std::vector<int> from_, to_, owner_, next_, next_in_;
+  std::vector<double> weight_;
+  // Per node: out list (hard edges), soft list (soft edges that are on), incoming list (hard).
+  std::vector<int> head_, tail_, soft_head_, in_head_;
   std::vector<double> dist_;
-  std::vector<int> pred_edge_, relax_count_, queue_, next_pass_;
-  std::vector<uint8_t> in_queue_;
+  // Per node, the latest time the hard edges allow: raising a node past it makes the system
+  // infeasible at once, with no need to find the cycle.
+  std::vector<double> latest_;
+  std::vector<int> pred_edge_, relax_count_;
+  std::vector<int> group_;          // union-find parent
+  std::vector<double> group_off_;   // t[node] - t[parent]
+  std::vector<uint64_t> pass_, next_pass_;
+  int pass_lo_ = 0, pass_hi_ = -1, next_lo_ = 0, next_hi_ = -1;
   std::vector<Undo> undo_;
   std::vector<int> cycle_owners_;
 };

@@ -16,7 +16,9 @@ enum class BlockStatus : uint8_t { Pending, Done, Interrupted, Failed };
 std::string_view blockStatusName(BlockStatus status);  // "PENDING", "DONE", ...
 
 struct SyncTime {
-  std::string key;      // "start", "stroke:2", "tm1"
+  // "start", "stroke:2", "tm1": a view into static names or into the block's IR, which the plan
+  // keeps alive (BlockPlan::block), so a plan and its copies never dangle.
+  std::string_view key;
   double time_s = 0.0;  // relative to the block start
 };
 

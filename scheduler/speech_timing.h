@@ -20,7 +20,13 @@ struct SpeechTimes {
 class SpeechTiming {
  public:
   virtual ~SpeechTiming() = default;
-  virtual SpeechTimes time(const markup::Behavior& speech) const = 0;
+  // Fills out (reusing its capacity: the scheduler asks for every speech of every block).
+  virtual void time(const markup::Behavior& speech, SpeechTimes& out) const = 0;
+  SpeechTimes time(const markup::Behavior& speech) const {
+    SpeechTimes out;
+    time(speech, out);
+    return out;
+  }
 };
 
 // Deterministic text model: words and their syllables (vowel groups), punctuation pauses, and
@@ -36,7 +42,8 @@ class TextSpeechModel final : public SpeechTiming {
   static constexpr double kCommaPause_s = 0.25;
   static constexpr double kSentencePause_s = 0.4;
 
-  SpeechTimes time(const markup::Behavior& speech) const override;
+  using SpeechTiming::time;
+  void time(const markup::Behavior& speech, SpeechTimes& out) const override;
 
   // Per word start times (seconds) for the whitespace-separated words of text, plus the total
   // duration as the last element. Exposed for tests and for visemes without a TTS.
@@ -48,6 +55,11 @@ class TextSpeechModel final : public SpeechTiming {
   // counts as 1.
   static double rateOf(uint32_t word, std::span<const markup::ProsodySpan> prosody);
   static int syllables(std::string_view word);
+
+ private:
+  // wordStarts() into starts, with slots as scratch; both keep their capacity.
+  static void wordStarts(std::string_view text, std::span<const markup::ProsodySpan> prosody,
+                         std::vector<double>& slots, std::vector<double>& starts);
 };
 
 }  // namespace anima::scheduler

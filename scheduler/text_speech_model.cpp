@@ -2,7 +2,6 @@
 // groups) at a fixed rate, pauses at punctuation, and SML/SSML-style rate prosody (a rate of r
 // makes its words last 1/r as long, as SSML 1.1 §3.2.4 `prosody rate` describes a relative rate).
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 #include "scheduler/speech_timing.h"
@@ -10,38 +9,58 @@
 namespace anima::scheduler {
 namespace {
 
+// ASCII classes as the "C" locale has them, without a call per character (this runs for every
+// character of every speech).
+bool isLetter(unsigned char c) { return static_cast<unsigned char>((c | 0x20) - 'a') < 26; }
+bool isDigit(unsigned char c) { return static_cast<unsigned char>(c - '0') < 10; }
+bool isSpace(unsigned char c) { return c == ' ' || static_cast<unsigned char>(c - '\t') < 5; }  // \t \n \v \f \r
+// c is a lower-case letter.
 bool isVowel(char c) {
-  c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u' || c == 'y';
+  constexpr uint32_t kVowels = (1u << ('a' - 'a')) | (1u << ('e' - 'a')) | (1u << ('i' - 'a')) |
+                               (1u << ('o' - 'a')) | (1u << ('u' - 'a')) | (1u << ('y' - 'a'));
+  const unsigned k = static_cast<unsigned char>(c - 'a');
+  return k < 26 && ((kVowels >> k) & 1u) != 0;
 }
 
 }  // namespace
 
-int TextSpeechModel::syllables(std::string_view word) {
-  // Letters only, lower-cased on the fly; no allocation (this runs for every word of every block).
-  char last = 0, second = 0, third = 0;  // the last three letters, most recent first
-  int letters = 0, digits = 0, groups = 0;
-  bool in_vowel = false;
-  for (char raw : word) {
-    unsigned char u = static_cast<unsigned char>(raw);
-    if (std::isdigit(u)) {
-      ++digits;
-      continue;
+// Syllables of one word fed a character at a time: letters only, lower-cased on the fly, no
+// allocation. wordStarts() feeds it while it splits the text, so a speech is read once.
+class SyllableCounter {
+ public:
+  void feed(unsigned char u) {
+    if (isDigit(u)) {
+      ++digits_;
+      return;
     }
-    if (!std::isalpha(u)) continue;
-    char c = static_cast<char>(std::tolower(u));
+    if (!isLetter(u)) return;
+    char c = static_cast<char>(u | 0x20);
     bool v = isVowel(c);
-    if (v && !in_vowel) ++groups;
-    in_vowel = v;
-    third = second;
-    second = last;
-    last = c;
-    ++letters;
+    if (v && !in_vowel_) ++groups_;
+    in_vowel_ = v;
+    third_ = second_;
+    second_ = last_;
+    last_ = c;
+    ++letters_;
   }
-  if (letters == 0) return digits > 0 ? std::max(1, (digits * 3 + 1) / 2) : 0;
-  // Silent final e ("come", "abode"), but not "-le" after a consonant ("humble").
-  if (letters > 2 && last == 'e' && !isVowel(second) && !(second == 'l' && !isVowel(third))) --groups;
-  return std::max(1, groups) + (digits * 3 + 1) / 2;
+  int count() const {
+    if (letters_ == 0) return digits_ > 0 ? std::max(1, (digits_ * 3 + 1) / 2) : 0;
+    int groups = groups_;
+    // Silent final e ("come", "abode"), but not "-le" after a consonant ("humble").
+    if (letters_ > 2 && last_ == 'e' && !isVowel(second_) && !(second_ == 'l' && !isVowel(third_))) --groups;
+    return std::max(1, groups) + (digits_ * 3 + 1) / 2;
+  }
+
+ private:
+  char last_ = 0, second_ = 0, third_ = 0;  // the last three letters, most recent first
+  int letters_ = 0, digits_ = 0, groups_ = 0;
+  bool in_vowel_ = false;
+};
+
+int TextSpeechModel::syllables(std::string_view word) {
+  SyllableCounter counter;
+  for (char c : word) counter.feed(static_cast<unsigned char>(c));
+  return counter.count();
 }
 
 double TextSpeechModel::rateOf(uint32_t word, std::span<const markup::ProsodySpan> prosody) {
@@ -56,17 +75,25 @@ double TextSpeechModel::rateOf(uint32_t word, std::span<const markup::ProsodySpa
 std::vector<double> TextSpeechModel::wordStarts(std::string_view text) { return wordStarts(text, {}); }
 
 std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::ProsodySpan> prosody) {
-  std::vector<double> slots;  // per word: seconds from its start to the next word's, at the normal rate
+  std::vector<double> slots, starts;
+  wordStarts(text, prosody, slots, starts);
+  return starts;
+}
+
+void TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::ProsodySpan> prosody,
+                                 std::vector<double>& slots, std::vector<double>& starts) {
+  slots.clear();  // per word: seconds from its start to the next word's, at the normal rate
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
   size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    if (i >= text.size()) break;
-    size_t b = i;
-    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    std::string_view word = text.substr(b, i - b);
-    int syl = syllables(word);
+  while (i < n) {
+    while (i < n && isSpace(p[i])) ++i;
+    if (i >= n) break;
+    SyllableCounter counter;
+    for (; i < n && !isSpace(p[i]); ++i) counter.feed(p[i]);
+    int syl = counter.count();
     double slot = syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
-    char last = word.back();
+    const unsigned char last = p[i - 1];
     if (last == ',' || last == ';' || last == ':') slot += kCommaPause_s;
     else if (last == '.' || last == '!' || last == '?') slot += kSentencePause_s;
     slots.push_back(slot);
@@ -83,7 +110,7 @@ std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span
     log_rate_step[first] += std::log(span.scale);
     log_rate_step[end] -= std::log(span.scale);
   }
-  std::vector<double> starts;
+  starts.clear();
   starts.reserve(words + 1);
   double t = 0.0, log_rate = 0.0;
   for (size_t k = 0; k < words; ++k) {
@@ -96,16 +123,17 @@ std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span
     }
   }
   starts.push_back(t);
-  return starts;
 }
 
-SpeechTimes TextSpeechModel::time(const markup::Behavior& speech) const {
-  SpeechTimes out;
-  std::vector<double> starts = wordStarts(speech.text, speech.prosody);
+void TextSpeechModel::time(const markup::Behavior& speech, SpeechTimes& out) const {
+  // Scratch per thread: the model is shared, and timing a speech must not allocate.
+  thread_local std::vector<double> slots, starts;
+  wordStarts(speech.text, speech.prosody, slots, starts);
   const size_t words = starts.size() - 1;
   const double natural = starts.back();
   // Explicit marker times are absolute anchors; text after the last one keeps its own length.
   double end = natural;
+  out.marker_s.clear();
   out.marker_s.reserve(speech.markers.size());
   for (const auto& m : speech.markers) {
     size_t k = std::min<size_t>(m.word_index, words);
@@ -117,7 +145,6 @@ SpeechTimes TextSpeechModel::time(const markup::Behavior& speech) const {
     }
   }
   out.duration_s = end;
-  return out;
 }
 
 }  // namespace anima::scheduler

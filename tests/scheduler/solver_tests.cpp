@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "scheduler/block_scheduler.h"
@@ -82,16 +83,58 @@ TEST_CASE("constraintGraphReportsPositiveCycleWithItsOwners") {
   CHECK(g.cycleOwners() == std::vector<int>{7, 9});
 }
 
-TEST_CASE("constraintGraphIncrementalRejectsConflictAndRestores") {
+TEST_CASE("constraintGraphSoftEdgesRejectConflictAndRestore") {
   ConstraintGraph g;
-  int a = g.addNode();
-  g.addEquality(a, 0, 2.0, 0);
+  int a = g.addNode(), b = g.addNode(), c = g.addNode();
+  g.addEquality(a, 0, 2.0, 0);                  // a == 2
+  g.addEdge(0, b, 0.0, 0);                      // b and c are reached from the start
+  g.addEdge(0, c, 0.0, 0);
+  g.addEdge(b, c, 1.0, 0);                      // c >= b + 1
+  g.addEdge(c, 0, -5.0, 0);                     // c <= 5
+  const int fits = g.addSoftEquality(b, a, 1.5, 1);   // b == a + 1.5: c >= 4.5, fits
+  const int clash = g.addSoftEquality(b, a, 3.0, 2);  // b == a + 3: c >= 6, does not
   REQUIRE(g.solve());
-  int mark = g.edgeCount();
-  g.addEquality(a, 0, 3.0, 1);
-  CHECK_FALSE(g.resolveIncremental(mark));
-  g.removeEdgesFrom(mark);
+  CHECK(g.times()[b] == doctest::Approx(0.0));  // soft edges start switched off
+  CHECK_FALSE(g.mayFit(clash));  // c would pass its bound of 5
+  CHECK(g.mayFit(fits));
+  const int off[1] = {clash};
+  CHECK_FALSE(g.enable(off));
   CHECK(g.times()[a] == doctest::Approx(2.0));
+  CHECK(g.times()[b] == doctest::Approx(0.0));
+  CHECK(g.times()[c] == doctest::Approx(1.0));
+  const int on[1] = {fits};
+  REQUIRE(g.enable(on));
+  CHECK(g.times()[b] == doctest::Approx(3.5));
+  CHECK(g.times()[c] == doctest::Approx(4.5));
+  // The rejected edges stay off: a fresh solve gives the same times.
+  REQUIRE(g.solve());
+  CHECK(g.times()[b] == doctest::Approx(3.5));
+}
+
+TEST_CASE("constraintGraphRulesOutSoftEqualitiesAgainstRigidGroups") {
+  // p and q are tied at distance 1 and nothing bounds them from above: only the rigid group
+  // tells that a default of 2 cannot fit.
+  ConstraintGraph g;
+  int p = g.addNode(), q = g.addNode(), r = g.addNode();
+  g.addEdge(0, p, 0.0, 0);
+  g.addEdge(0, q, 0.0, 0);
+  g.addEdge(0, r, 0.0, 0);
+  g.addEquality(p, q, 1.0, 0);
+  const int wrong = g.addSoftEquality(p, q, 2.0, 1);
+  const int same = g.addSoftEquality(p, q, 1.0, 2);
+  const int chained = g.addSoftEquality(r, p, 0.5, 3);  // r == p + 0.5
+  const int against = g.addSoftEquality(r, q, 1.0, 4);  // r == q + 1, but q + 1.5 once chained is on
+  REQUIRE(g.solve());
+  CHECK(g.latest()[p] == std::numeric_limits<double>::infinity());
+  CHECK_FALSE(g.mayFit(wrong));
+  CHECK(g.mayFit(same));
+  CHECK(g.mayFit(against));  // not yet tied
+  const int on[1] = {chained};
+  REQUIRE(g.enable(on));
+  CHECK_FALSE(g.mayFit(against));
+  const int off[1] = {against};
+  CHECK_FALSE(g.enable(off));  // the test agrees with the solver
+  CHECK(g.times()[r] == doctest::Approx(1.5));
 }
 
 TEST_CASE("unconstrainedGestureStartsAtBlockStartWithDefaultPhases") {
