@@ -348,18 +348,14 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, bool& is_absolute, double& a
 void BlockSolver::buildHard(ConstraintGraph& g) {
   origin_ = 0;
   if (shiftsToOrigin()) {
-    origin_ = g.addNode();
-    g.addEdge(0, origin_, 0.0, ConstraintGraph::kNoOwner);
+    origin_ = g.addNode(ConstraintGraph::kNoOwner);
   }
   for (size_t i = 0; i < state_.size(); ++i) {
     BehaviorState& st = state_[i];
     if (st.dropped) continue;
     int b = static_cast<int>(i);
     st.first_node = g.nodeCount();
-    for (size_t k = 0; k < st.key_count; ++k) {
-      int node = g.addNode();
-      g.addEdge(0, node, 0.0, owners_.internal(b));
-    }
+    for (size_t k = 0; k < st.key_count; ++k) g.addNode(owners_.internal(b));
     auto segs = segments(b);
     for (size_t k = 0; k < segs.size(); ++k) {
       const Segment& s = segs[k];

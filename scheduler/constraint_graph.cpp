@@ -18,27 +18,25 @@ constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 void ConstraintGraph::reset() {
   nodes_ = 0;
   work_ = 0;
-  for (auto* v : {&from_, &to_, &owner_, &next_, &next_in_, &head_, &tail_, &soft_head_, &in_head_}) v->clear();
-  weight_.clear();
+  edges_.clear();
+  nodes_v_.clear();
   latest_.clear();
   dist_.clear();
   pred_edge_.clear();
-  relax_count_.clear();
-  group_.clear();
-  group_off_.clear();
   cycle_owners_.clear();
   addNode();
 }
 
+int ConstraintGraph::addNode(int owner) {
+  const int node = addNode();
+  nodes_v_.back().bounded = true;
+  nodes_v_.back().bound_owner = owner;
+  return node;
+}
+
 int ConstraintGraph::addNode() {
-  head_.push_back(-1);
-  tail_.push_back(-1);
-  soft_head_.push_back(-1);
-  in_head_.push_back(-1);
+  nodes_v_.push_back({-1, -1, -1, -1, 0, kNoOwner, false, nodes_, 0.0});
   latest_.push_back(kUnbounded);
-  relax_count_.push_back(0);
-  group_.push_back(nodes_);
-  group_off_.push_back(0.0);
   const size_t words = static_cast<size_t>(nodes_ / 64 + 1);
   if (pass_.size() < words) {
     pass_.resize(words, 0);
@@ -51,9 +49,8 @@ bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
   int v = node;
   for (int i = 0; i <= max_steps; ++i) {
     ++work_;
-    int pe = pred_edge_[static_cast<size_t>(v)];
-    if (pe < 0) return false;
-    v = from_[static_cast<size_t>(pe)];
+    v = predecessor(v, nullptr);
+    if (v < 0) return false;
     if (v == node) return true;
   }
   return false;
@@ -69,13 +66,23 @@ void ConstraintGraph::clearQueues() {
 bool ConstraintGraph::solve() {
   dist_.assign(static_cast<size_t>(nodes_), kUnset);
   pred_edge_.assign(static_cast<size_t>(nodes_), -1);
-  std::fill(relax_count_.begin(), relax_count_.end(), 0);
+  for (Node& n : nodes_v_) n.relax_count = 0;
   dist_[0] = 0.0;
   clearQueues();
   push(pass_, pass_lo_, pass_hi_, 0);
+  // The bounds t >= t[0] as if node 0 had been scanned first: each bounded node is at 0,
+  // raised once, and waits in the first pass.
+  for (int v = 1; v < nodes_; ++v) {
+    Node& n = nodes_v_[static_cast<size_t>(v)];
+    if (!n.bounded) continue;
+    dist_[static_cast<size_t>(v)] = 0.0;
+    pred_edge_[static_cast<size_t>(v)] = kFromStart;
+    n.relax_count = 1;
+    push(pass_, pass_lo_, pass_hi_, v);
+  }
   watched_ = -1;
   bool ok = run(false, true);
-  std::fill(relax_count_.begin(), relax_count_.end(), 0);
+  for (Node& n : nodes_v_) n.relax_count = 0;
   if (ok) computeLatest();
   // Nodes nothing reaches are unconstrained: place them at the block start.
   if (ok)
@@ -105,10 +112,10 @@ void ConstraintGraph::computeLatest() {
         const int b = w * 64 + 63 - std::countl_zero(word);
         word &= ~(uint64_t{1} << (b & 63));
         const double lb = latest_[static_cast<size_t>(b)];
-        for (int e = in_head_[static_cast<size_t>(b)]; e >= 0; e = next_in_[static_cast<size_t>(e)]) {
+        for (int e = nodes_v_[static_cast<size_t>(b)].in_head; e >= 0; e = edges_[static_cast<size_t>(e)].next_in) {
           ++work_;
-          const int a = from_[static_cast<size_t>(e)];
-          const double cand = lb - weight_[static_cast<size_t>(e)];
+          const int a = edges_[static_cast<size_t>(e)].from;
+          const double cand = lb - edges_[static_cast<size_t>(e)].weight;
           if (cand >= latest_[static_cast<size_t>(a)] - kEps) continue;
           latest_[static_cast<size_t>(a)] = cand;
           if (queued(a)) continue;
@@ -131,11 +138,11 @@ void ConstraintGraph::computeLatest() {
 
 int ConstraintGraph::find(int node) {
   // Path halving; offsets are summed along the way.
-  while (group_[static_cast<size_t>(node)] != node) {
-    const int parent = group_[static_cast<size_t>(node)];
-    const int grand = group_[static_cast<size_t>(parent)];
-    group_off_[static_cast<size_t>(node)] += group_off_[static_cast<size_t>(parent)];
-    group_[static_cast<size_t>(node)] = grand;
+  while (nodes_v_[static_cast<size_t>(node)].group != node) {
+    const int parent = nodes_v_[static_cast<size_t>(node)].group;
+    const int grand = nodes_v_[static_cast<size_t>(parent)].group;
+    nodes_v_[static_cast<size_t>(node)].group_off += nodes_v_[static_cast<size_t>(parent)].group_off;
+    nodes_v_[static_cast<size_t>(node)].group = grand;
     node = parent;
   }
   return node;
@@ -145,24 +152,24 @@ void ConstraintGraph::unite(int a, int b, double offset_s) {
   const int ra = find(a), rb = find(b);
   if (ra == rb) return;
   // After find(), a and b hang directly below their roots.
-  const double oa = a == ra ? 0.0 : group_off_[static_cast<size_t>(a)];
-  const double ob = b == rb ? 0.0 : group_off_[static_cast<size_t>(b)];
-  group_[static_cast<size_t>(ra)] = rb;
-  group_off_[static_cast<size_t>(ra)] = ob + offset_s - oa;
+  const double oa = a == ra ? 0.0 : nodes_v_[static_cast<size_t>(a)].group_off;
+  const double ob = b == rb ? 0.0 : nodes_v_[static_cast<size_t>(b)].group_off;
+  nodes_v_[static_cast<size_t>(ra)].group = rb;
+  nodes_v_[static_cast<size_t>(ra)].group_off = ob + offset_s - oa;
 }
 
 bool ConstraintGraph::mayFit(int soft_edge) {
   // Edge soft_edge is b->a with weight offset, for t[a] == t[b] + offset.
-  const int a = to_[static_cast<size_t>(soft_edge)], b = from_[static_cast<size_t>(soft_edge)];
+  const int a = edges_[static_cast<size_t>(soft_edge)].to, b = edges_[static_cast<size_t>(soft_edge)].from;
   const int ra = find(a), rb = find(b);
   if (ra == rb) {
-    const double oa = a == ra ? 0.0 : group_off_[static_cast<size_t>(a)];
-    const double ob = b == rb ? 0.0 : group_off_[static_cast<size_t>(b)];
-    if (std::abs(oa - ob - weight_[static_cast<size_t>(soft_edge)]) > kEps) return false;
+    const double oa = a == ra ? 0.0 : nodes_v_[static_cast<size_t>(a)].group_off;
+    const double ob = b == rb ? 0.0 : nodes_v_[static_cast<size_t>(b)].group_off;
+    if (std::abs(oa - ob - edges_[static_cast<size_t>(soft_edge)].weight) > kEps) return false;
   }
   for (int e = soft_edge; e < soft_edge + 2; ++e) {
     const size_t i = static_cast<size_t>(e);
-    if (dist_[static_cast<size_t>(from_[i])] + weight_[i] > latest_[static_cast<size_t>(to_[i])] + kEps) return false;
+    if (dist_[static_cast<size_t>(edges_[i].from)] + edges_[i].weight > latest_[static_cast<size_t>(edges_[i].to)] + kEps) return false;
   }
   return true;
 }
@@ -175,10 +182,10 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   for (int first : soft_equalities)
     for (int e = first; e < first + 2; ++e) {
       const size_t i = static_cast<size_t>(e);
-      const int from = from_[i];
-      next_[i] = soft_head_[static_cast<size_t>(from)];
-      soft_head_[static_cast<size_t>(from)] = e;
-      if (dist_[static_cast<size_t>(from)] + weight_[i] > dist_[static_cast<size_t>(to_[i])] + kEps && !queued(from)) {
+      const int from = edges_[i].from;
+      edges_[i].next = nodes_v_[static_cast<size_t>(from)].soft_head;
+      nodes_v_[static_cast<size_t>(from)].soft_head = e;
+      if (dist_[static_cast<size_t>(from)] + edges_[i].weight > dist_[static_cast<size_t>(edges_[i].to)] + kEps && !queued(from)) {
         push(pass_, pass_lo_, pass_hi_, from);
         ++seeds;
         seed = from;
@@ -192,10 +199,10 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
     undo_.clear();
     ok = run(true, want_cycle);
     // Every raised node is in the undo log: reset its count there instead of over all nodes.
-    for (const Undo& u : undo_) relax_count_[static_cast<size_t>(u.node)] = 0;
+    for (const Undo& u : undo_) nodes_v_[static_cast<size_t>(u.node)].relax_count = 0;
   }
   if (ok) {
-    for (int first : soft_equalities) unite(to_[static_cast<size_t>(first)], from_[static_cast<size_t>(first)], weight_[static_cast<size_t>(first)]);
+    for (int first : soft_equalities) unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from, edges_[static_cast<size_t>(first)].weight);
     return true;
   }
   clearQueues();
@@ -207,22 +214,22 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   for (auto it = soft_equalities.rbegin(); it != soft_equalities.rend(); ++it)
     for (int e = *it + 1; e >= *it; --e) {
       const size_t i = static_cast<size_t>(e);
-      soft_head_[static_cast<size_t>(from_[i])] = next_[i];
-      next_[i] = -1;
+      nodes_v_[static_cast<size_t>(edges_[i].from)].soft_head = edges_[i].next;
+      edges_[i].next = -1;
     }
   return false;
 }
 
 inline bool ConstraintGraph::relax(int e, int u, double du, bool record_undo, bool want_cycle) {
   const size_t i = static_cast<size_t>(e);
-  const int to = to_[i];
-  const double cand = du + weight_[i];
+  const int to = edges_[i].to;
+  const double cand = du + edges_[i].weight;
   double& dt = dist_[static_cast<size_t>(to)];
   if (cand <= dt + kEps) return true;
   if (record_undo) undo_.push_back({to, dt, pred_edge_[static_cast<size_t>(to)]});
   dt = cand;
   pred_edge_[static_cast<size_t>(to)] = e;
-  const int count = ++relax_count_[static_cast<size_t>(to)];
+  const int count = ++nodes_v_[static_cast<size_t>(to)].relax_count;
   // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short (most
   // conflicts are small cycles), later ones walk the whole graph. A long chain, whose nodes are
   // raised twice as the pass settles, then costs O(1) per raise, not O(chain).
@@ -262,14 +269,14 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         word &= word - 1;
         const double du = dist_[static_cast<size_t>(u)];
         if (du == kUnset) continue;
-        for (int e = head_[static_cast<size_t>(u)]; e >= 0; e = next_[static_cast<size_t>(e)]) {
+        for (int e = nodes_v_[static_cast<size_t>(u)].head; e >= 0; e = edges_[static_cast<size_t>(e)].next) {
           ++work_;
           if (!relax(e, u, du, record_undo, want_cycle)) {
             clearQueues();
             return false;
           }
         }
-        for (int e = soft_head_[static_cast<size_t>(u)]; e >= 0; e = next_[static_cast<size_t>(e)]) {
+        for (int e = nodes_v_[static_cast<size_t>(u)].soft_head; e >= 0; e = edges_[static_cast<size_t>(e)].next) {
           ++work_;
           if (!relax(e, u, du, record_undo, want_cycle)) {
             clearQueues();
@@ -292,15 +299,19 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
 void ConstraintGraph::extractCycle(int node) {
   // Walk back |V| predecessors to be sure to stand on the cycle, then collect it.
   int v = node;
-  for (int i = 0; i < nodes_ && pred_edge_[static_cast<size_t>(v)] >= 0; ++i)
-    v = from_[static_cast<size_t>(pred_edge_[static_cast<size_t>(v)])];
+  for (int i = 0; i < nodes_; ++i) {
+    const int u = predecessor(v, nullptr);
+    if (u < 0) break;
+    v = u;
+  }
   int start = v;
   cycle_owners_.clear();
   for (int i = 0; i <= nodes_; ++i) {
-    int pe = pred_edge_[static_cast<size_t>(v)];
-    if (pe < 0) break;
-    cycle_owners_.push_back(owner_[static_cast<size_t>(pe)]);
-    v = from_[static_cast<size_t>(pe)];
+    int owner = kNoOwner;
+    const int u = predecessor(v, &owner);
+    if (u < 0) break;
+    cycle_owners_.push_back(owner);
+    v = u;
     if (v == start) break;
   }
   std::sort(cycle_owners_.begin(), cycle_owners_.end());

@@ -27,6 +27,9 @@ class ConstraintGraph {
   // Back to a single node (the block start) and no edges, keeping capacity.
   void reset();
   int addNode();
+  // A node with t >= t[0] (a point no earlier than the block start), owned by owner: the same
+  // as addNode() and addEdge(0, node, 0, owner), without scanning that edge in every solve.
+  int addNode(int owner);
   int nodeCount() const { return nodes_; }
 
   // t[to] >= t[from] + weight_s. Returns the edge index.
@@ -38,7 +41,7 @@ class ConstraintGraph {
   }
   // The same, declared soft: off until enable(). Returns its id (the first edge index).
   int addSoftEquality(int a, int b, double offset_s, int owner) { return addPair(a, b, offset_s, owner, true); }
-  int edgeCount() const { return static_cast<int>(from_.size()); }
+  int edgeCount() const { return static_cast<int>(edges_.size()); }
 
   // Least solution from scratch over the hard edges and the soft edges switched on. False on a
   // positive cycle; then cycleOwners() names it.
@@ -75,27 +78,22 @@ class ConstraintGraph {
     add(a, b, -offset_s, owner, soft);
     return first;
   }
-  // Edges are stored by field. A hard edge is linked at the tail of its source's list (so
+  // A hard edge is linked at the tail of its source's list (so
   // rows keep insertion order and ties between equal candidates resolve as they would in the
   // order the markup gave them) and at the head of its target's incoming list; a soft edge is
   // linked into its source's soft list only while it is on, newest first, so switching off the
   // edges of a failed enable() is a pop. No adjacency is built and no edge that is off is ever
   // scanned.
   int add(int from, int to, double weight_s, int owner, bool soft) {
-    const int e = static_cast<int>(from_.size());
-    from_.push_back(from);
-    to_.push_back(to);
-    weight_.push_back(weight_s);
-    owner_.push_back(owner);
-    next_.push_back(-1);
-    if (soft) {
-      next_in_.push_back(-2);  // marks a soft edge
-    } else {
-      int& tail = tail_[static_cast<size_t>(from)];
-      (tail < 0 ? head_[static_cast<size_t>(from)] : next_[static_cast<size_t>(tail)]) = e;
-      tail = e;
-      next_in_.push_back(in_head_[static_cast<size_t>(to)]);
-      in_head_[static_cast<size_t>(to)] = e;
+    const int e = static_cast<int>(edges_.size());
+    edges_.push_back({from, to, owner, -1, -1, weight_s});
+    if (!soft) {
+      Node& source = nodes_v_[static_cast<size_t>(from)];
+      (source.tail < 0 ? source.head : edges_[static_cast<size_t>(source.tail)].next) = e;
+      source.tail = e;
+      Node& target = nodes_v_[static_cast<size_t>(to)];
+      edges_.back().next_in = target.in_head;
+      target.in_head = e;
     }
     return e;
   }
@@ -108,6 +106,19 @@ class ConstraintGraph {
   // Relaxes edge e out of a node at du; false when the system is certainly infeasible.
   bool relax(int e, int u, double du, bool record_undo, bool want_cycle);
   bool predecessorsLoop(int node, int max_steps);
+  // Predecessor of node in the current solution and the owner of the edge from it; -1 when
+  // there is none. kFromStart in pred_edge_ stands for the bound t >= t[0] of addNode(owner).
+  static constexpr int kFromStart = -2;
+  int predecessor(int node, int* owner) const {
+    const int pe = pred_edge_[static_cast<size_t>(node)];
+    if (pe == kFromStart) {
+      if (owner) *owner = nodes_v_[static_cast<size_t>(node)].bound_owner;
+      return 0;
+    }
+    if (pe < 0) return -1;
+    if (owner) *owner = edges_[static_cast<size_t>(pe)].owner;
+    return edges_[static_cast<size_t>(pe)].from;
+  }
   void extractCycle(int node);
   // Node queues of the current and the next pass: bitsets over node indices, with the range of
   // words that may hold a bit.
@@ -126,18 +137,29 @@ class ConstraintGraph {
   int nodes_ = 0;
   uint64_t work_ = 0;
   int watched_ = -1;  // see enable()
-  // Per edge.
-  std::vector<int> from_, to_, owner_, next_, next_in_;
-  std::vector<double> weight_;
-  // Per node: out list (hard edges), soft list (soft edges that are on), incoming list (hard).
-  std::vector<int> head_, tail_, soft_head_, in_head_;
+  struct Edge {
+    int from, to, owner;
+    int next;     // in the source's out list or soft list
+    int next_in;  // in the target's incoming list (hard edges)
+    double weight;
+  };
+  struct Node {
+    int head, tail;  // out list (hard edges)
+    int soft_head;   // soft edges that are on
+    int in_head;     // incoming hard edges
+    int relax_count;
+    int bound_owner;   // owner of t >= t[0] (addNode(owner))
+    bool bounded;      // has t >= t[0]
+    int group;         // union-find parent (rigid groups)
+    double group_off;  // t[node] - t[group]
+  };
+  std::vector<Edge> edges_;
+  std::vector<Node> nodes_v_;
   std::vector<double> dist_;
   // Per node, the latest time the hard edges allow: raising a node past it makes the system
   // infeasible at once, with no need to find the cycle.
   std::vector<double> latest_;
-  std::vector<int> pred_edge_, relax_count_;
-  std::vector<int> group_;          // union-find parent
-  std::vector<double> group_off_;   // t[node] - t[parent]
+  std::vector<int> pred_edge_;
   std::vector<uint64_t> pass_, next_pass_;
   int pass_lo_ = 0, pass_hi_ = -1, next_lo_ = 0, next_hi_ = -1;
   std::vector<Undo> undo_;
