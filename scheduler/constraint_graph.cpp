@@ -70,14 +70,14 @@ bool ConstraintGraph::solve() {
   dist_[0] = 0.0;
   clearQueues();
   push(pass_, pass_lo_, pass_hi_, 0);
-  // The bounds t >= t[0] as if node 0 had been scanned first: each bounded node is at 0,
-  // raised once, and waits in the first pass.
+  // The bounds t >= t[0] as if node 0 had been scanned first: each bounded node is at 0 and
+  // waits in the first pass. That start is not counted as a raise: a point raised once more
+  // by its own chain is not suspect.
   for (int v = 1; v < nodes_; ++v) {
     Node& n = nodes_v_[static_cast<size_t>(v)];
     if (!n.bounded) continue;
     dist_[static_cast<size_t>(v)] = 0.0;
     pred_edge_[static_cast<size_t>(v)] = kFromStart;
-    n.relax_count = 1;
     push(pass_, pass_lo_, pass_hi_, v);
   }
   watched_ = -1;

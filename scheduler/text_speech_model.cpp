@@ -2,6 +2,7 @@
 // groups) at a fixed rate, pauses at punctuation, and SML/SSML-style rate prosody (a rate of r
 // makes its words last 1/r as long, as SSML 1.1 §3.2.4 `prosody rate` describes a relative rate).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "scheduler/speech_timing.h"
@@ -9,18 +10,20 @@
 namespace anima::scheduler {
 namespace {
 
-// ASCII classes as the "C" locale has them, without a call per character (this runs for every
-// character of every speech).
-bool isLetter(unsigned char c) { return static_cast<unsigned char>((c | 0x20) - 'a') < 26; }
-bool isDigit(unsigned char c) { return static_cast<unsigned char>(c - '0') < 10; }
-bool isSpace(unsigned char c) { return c == ' ' || static_cast<unsigned char>(c - '\t') < 5; }  // \t \n \v \f \r
-// c is a lower-case letter.
-bool isVowel(char c) {
-  constexpr uint32_t kVowels = (1u << ('a' - 'a')) | (1u << ('e' - 'a')) | (1u << ('i' - 'a')) |
-                               (1u << ('o' - 'a')) | (1u << ('u' - 'a')) | (1u << ('y' - 'a'));
-  const unsigned k = static_cast<unsigned char>(c - 'a');
-  return k < 26 && ((kVowels >> k) & 1u) != 0;
-}
+// Character classes as the "C" locale has them, from one table lookup per character (this
+// runs for every character of every speech).
+enum CharClass : uint8_t { kSpace = 1, kDigit = 2, kLetter = 4, kVowel = 8 };
+constexpr std::array<uint8_t, 256> kClasses = [] {
+  std::array<uint8_t, 256> t{};
+  for (unsigned char c : {' ', '\t', '\n', '\v', '\f', '\r'}) t[c] = kSpace;
+  for (int c = '0'; c <= '9'; ++c) t[static_cast<size_t>(c)] = kDigit;
+  for (int c = 'a'; c <= 'z'; ++c) t[static_cast<size_t>(c)] = t[static_cast<size_t>(c - 32)] = kLetter;
+  for (unsigned char c : {'a', 'e', 'i', 'o', 'u', 'y'}) t[c] = t[c - 32] = kLetter | kVowel;
+  return t;
+}();
+bool isSpace(unsigned char c) { return (kClasses[c] & kSpace) != 0; }
+// Only for the letters kept by SyllableCounter (0 = none yet).
+bool isVowel(char c) { return (kClasses[static_cast<unsigned char>(c)] & kVowel) != 0; }
 
 }  // namespace
 
@@ -29,13 +32,14 @@ bool isVowel(char c) {
 class SyllableCounter {
  public:
   void feed(unsigned char u) {
-    if (isDigit(u)) {
+    const uint8_t cls = kClasses[u];
+    if (cls & kDigit) {
       ++digits_;
       return;
     }
-    if (!isLetter(u)) return;
+    if (!(cls & kLetter)) return;
     char c = static_cast<char>(u | 0x20);
-    bool v = isVowel(c);
+    bool v = (cls & kVowel) != 0;
     if (v && !in_vowel_) ++groups_;
     in_vowel_ = v;
     third_ = second_;

@@ -114,7 +114,8 @@ TEST_CASE("schema: every example validates against its language's schema") {
 
 TEST_CASE("schema: the core extensions schema checks ext:faceFacs inside a BML block") {
   if (!haveXmllint()) return;
-  fs::path dir = fs::temp_directory_path() / "anima_schema_tests";
+  // Under the build tree, not the shared temporary directory: two builds test side by side.
+  fs::path dir = fs::path(ANIMA_BINARY_DIR) / "anima_schema_tests";
   fs::create_directories(dir);
   auto write = [&](const char* name, const char* text) {
     std::string p = (dir / name).string();
