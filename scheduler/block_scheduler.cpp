@@ -31,7 +31,17 @@ struct Segment {
 struct BehaviorState {
   bool dropped = false;
   uint32_t first_key = 0, key_count = 0, first_segment = 0;
+  uint32_t first_binding = 0;  // into Scratch::bindings, one per Behavior::syncs entry
   int first_node = 0;
+};
+
+// A timing attribute resolved by cascade(), so that building the graph looks nothing up.
+struct ResolvedBinding {
+  int own_key;      // key index of the attribute's own sync point
+  int target;       // behaviour index; kAtStart for a bare time, kExternal for another block
+  int target_key;   // key index in the target behaviour
+  double absolute;  // kExternal: the other block's point, relative to this block's start
+  static constexpr int kAtStart = -1, kExternal = -2;
 };
 
 // "stroke:1" ... "stroke:999": head iterations (repetition is capped at 1000), built once so
@@ -65,6 +75,7 @@ struct Scratch {
   std::vector<BehaviorState> state;
   std::vector<std::string_view> keys;
   std::vector<Segment> segments;
+  std::vector<ResolvedBinding> bindings;
   std::vector<uint8_t> constraint_dropped;
   std::vector<std::pair<std::string_view, int>> index;
   std::vector<size_t> order;
@@ -195,6 +206,12 @@ void BlockSolver::prepare() {
   auto segment = [&](double min_s, double default_s, double max_s, int tier) {
     x_.segments.push_back({min_s, default_s, max_s, tier, -1});
   };
+  size_t binding_count = 0;
+  for (size_t i = 0; i < behs.size(); ++i) {
+    state_[i].first_binding = static_cast<uint32_t>(binding_count);
+    binding_count += behs[i].syncs.size();
+  }
+  x_.bindings.resize(binding_count);
   for (size_t i = 0; i < behs.size(); ++i) {
     const auto& beh = behs[i];
     BehaviorState& st = state_[i];
@@ -268,8 +285,11 @@ bool BlockSolver::cascade() {
     for (size_t i = 0; i < b_.behaviors.size(); ++i) {
       if (state_[i].dropped) continue;
       const auto& beh = b_.behaviors[i];
+      ResolvedBinding* resolved = x_.bindings.data() + state_[i].first_binding;
       for (const auto& bind : beh.syncs) {
-        if (keyIndex(static_cast<int>(i), bind.sync) < 0) {
+        ResolvedBinding& r = *resolved++;
+        r.own_key = keyIndex(static_cast<int>(i), bind.sync);
+        if (r.own_key < 0) {
           drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, bind.pos,
                beh.id + " has no sync point '" + bind.sync + "'; behaviour dropped");
           break;
@@ -281,6 +301,7 @@ bool BlockSolver::cascade() {
                  beh.id + ":" + bind.sync + " lies before the block start; behaviour dropped");
             break;
           }
+          r.target = ResolvedBinding::kAtStart;
           continue;
         }
         if (!ref.block.empty() && ref.block != b_.id) {
@@ -296,6 +317,8 @@ bool BlockSolver::cascade() {
                  beh.id + " refers to a time before its block's start; behaviour dropped");
             break;
           }
+          r.target = ResolvedBinding::kExternal;
+          r.absolute = *t - ctx_.block_start_s;
           continue;
         }
         int target = findBehavior(ref.behavior);
@@ -309,7 +332,9 @@ bool BlockSolver::cascade() {
                beh.id + " refers to " + ref.behavior + ", which was dropped; behaviour dropped");
           break;
         }
-        if (keyIndex(target, ref) < 0) {
+        r.target = target;
+        r.target_key = keyIndex(target, ref);
+        if (r.target_key < 0) {
           drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, ref.pos,
                beh.id + " refers to " + ref.behavior + ":" + ref.syncKey() + ", which is not a sync point of " +
                    ref.behavior + "; behaviour dropped");
@@ -367,13 +392,20 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
   for (size_t i = 0; i < state_.size(); ++i) {
     if (state_[i].dropped) continue;
     int b = static_cast<int>(i);
+    const ResolvedBinding* resolved = x_.bindings.data() + state_[i].first_binding;
     for (const auto& bind : b_.behaviors[i].syncs) {
-      int own = state_[i].first_node + keyIndex(b, bind.sync);
-      bool absolute;
-      double abs_s;
-      int target = nodeOf(bind.ref, absolute, abs_s);
-      if (target < 0) continue;  // cascade() has dropped such behaviours
-      g.addEquality(own, target, bind.ref.offset_s + abs_s, owners_.binding(b));
+      const ResolvedBinding& r = *resolved++;
+      const int own = state_[i].first_node + r.own_key;
+      int target = 0;
+      double offset = bind.ref.offset_s;
+      if (r.target == ResolvedBinding::kAtStart) {
+        target = origin_;
+      } else if (r.target == ResolvedBinding::kExternal) {
+        offset += r.absolute;
+      } else {
+        target = state_[static_cast<size_t>(r.target)].first_node + r.target_key;
+      }
+      g.addEquality(own, target, offset, owners_.binding(b));
     }
   }
   for (size_t c = 0; c < b_.constraints.size(); ++c) {
