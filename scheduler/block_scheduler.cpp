@@ -145,7 +145,7 @@ class BlockSolver {
   bool cascade();
   void buildHard(ConstraintGraph& g);
   void declareSoft(ConstraintGraph& g);
-  void addSoft(ConstraintGraph& g);
+  void addSoft(ConstraintGraph& g, int first_tier);
   bool dropForCycle(const std::vector<int>& owners);
   bool channelConflicts(const std::vector<double>& t);
   int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
@@ -471,7 +471,7 @@ void BlockSolver::declareSoft(ConstraintGraph& g) {
     }
 }
 
-void BlockSolver::addSoft(ConstraintGraph& g) {
+void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   // Per tier: all segments of the tier at once (the usual case: they fit, one pass over the
   // graph); on a conflict per behaviour, then per segment for the behaviours that conflict. A
   // segment whose default does not fit stays flexible. The outcome is the one of trying each
@@ -485,7 +485,7 @@ void BlockSolver::addSoft(ConstraintGraph& g) {
     for (const Segment& seg : segments(static_cast<int>(i)))
       if (seg.tier == tier && g.mayFit(seg.soft_edge)) soft.push_back(seg.soft_edge);
   };
-  for (int tier = 0; tier < kTierCount; ++tier) {
+  for (int tier = first_tier; tier < kTierCount; ++tier) {
     soft.clear();
     for (size_t i = 0; i < state_.size(); ++i)
       if (!state_[i].dropped) collect(i, tier);
@@ -564,14 +564,23 @@ bool BlockSolver::run(BlockPlan& out) {
     g.reset();
     buildHard(g);
     declareSoft(g);
-    if (!g.solve()) {
+    // Speech defaults almost always fit (speech stretches, what is tied to it follows): solve
+    // with them at once, and only when that fails without them, as the tiers would.
+    std::vector<int>& speech = x_.soft;
+    speech.clear();
+    for (size_t i = 0; i < state_.size(); ++i)
+      if (!state_[i].dropped)
+        for (const Segment& seg : segments(static_cast<int>(i)))
+          if (seg.tier == kSpeechTier) speech.push_back(seg.soft_edge);
+    const bool speech_on = !speech.empty() && g.solveWith(speech);
+    if (!speech_on && !g.solve()) {
       if (dropForCycle(g.cycleOwners())) continue;
       diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file, b_.pos,
                    "block " + b_.id + ": its required behaviours and constraints cannot all be met; block dropped",
                    b_.id);
       return false;
     }
-    addSoft(g);
+    addSoft(g, speech_on ? kSpeechTier + 1 : kSpeechTier);
     const std::vector<double>& t = g.times();
     if (channelConflicts(t)) continue;
     out.behaviors.clear();

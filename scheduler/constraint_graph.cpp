@@ -174,17 +174,48 @@ bool ConstraintGraph::mayFit(int soft_edge) {
   return true;
 }
 
+void ConstraintGraph::link(std::span<const int> soft_equalities) {
+  for (int first : soft_equalities)
+    for (int e = first; e < first + 2; ++e) {
+      Edge& edge = edges_[static_cast<size_t>(e)];
+      Node& source = nodes_v_[static_cast<size_t>(edge.from)];
+      edge.next = source.soft_head;
+      source.soft_head = e;
+    }
+}
+
+// Each edge was pushed onto its source's soft list, so pop in reverse.
+void ConstraintGraph::unlink(std::span<const int> soft_equalities) {
+  for (auto it = soft_equalities.rbegin(); it != soft_equalities.rend(); ++it)
+    for (int e = *it + 1; e >= *it; --e) {
+      Edge& edge = edges_[static_cast<size_t>(e)];
+      nodes_v_[static_cast<size_t>(edge.from)].soft_head = edge.next;
+      edge.next = -1;
+    }
+}
+
+bool ConstraintGraph::solveWith(std::span<const int> soft_equalities) {
+  link(soft_equalities);
+  if (!solve()) {
+    unlink(soft_equalities);
+    return false;
+  }
+  for (int first : soft_equalities)
+    unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from,
+          edges_[static_cast<size_t>(first)].weight);
+  return true;
+}
+
 bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cycle) {
   dist_.resize(static_cast<size_t>(nodes_), 0.0);
   pred_edge_.resize(static_cast<size_t>(nodes_), -1);
   // Most added constraints already hold in the current solution: nothing to do.
   int seeds = 0, seed = -1;
+  link(soft_equalities);
   for (int first : soft_equalities)
     for (int e = first; e < first + 2; ++e) {
       const size_t i = static_cast<size_t>(e);
       const int from = edges_[i].from;
-      edges_[i].next = nodes_v_[static_cast<size_t>(from)].soft_head;
-      nodes_v_[static_cast<size_t>(from)].soft_head = e;
       if (dist_[static_cast<size_t>(from)] + edges_[i].weight > dist_[static_cast<size_t>(edges_[i].to)] + kEps && !queued(from)) {
         push(pass_, pass_lo_, pass_hi_, from);
         ++seeds;
@@ -210,13 +241,7 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
     dist_[static_cast<size_t>(it->node)] = it->dist;
     pred_edge_[static_cast<size_t>(it->node)] = it->pred;
   }
-  // Off again: each edge was pushed onto its source's soft list, so pop in reverse.
-  for (auto it = soft_equalities.rbegin(); it != soft_equalities.rend(); ++it)
-    for (int e = *it + 1; e >= *it; --e) {
-      const size_t i = static_cast<size_t>(e);
-      nodes_v_[static_cast<size_t>(edges_[i].from)].soft_head = edges_[i].next;
-      edges_[i].next = -1;
-    }
+  unlink(soft_equalities);
   return false;
 }
 

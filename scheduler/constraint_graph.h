@@ -46,6 +46,11 @@ class ConstraintGraph {
   // Least solution from scratch over the hard edges and the soft edges switched on. False on a
   // positive cycle; then cycleOwners() names it.
   bool solve();
+  // solve() with the given soft equalities (each off until now) switched on first: when they
+  // are expected to fit, one solve instead of a solve and an enable(). On success they stay on,
+  // as if enable() had accepted them; on a positive cycle they are switched off again and false
+  // is returned, the solution undefined: solve() without them.
+  bool solveWith(std::span<const int> soft_equalities);
   // Switches the given soft equalities (addSoftEquality() ids, each off until now) on and
   // re-solves from the previous solution (valid because added constraints only raise the least
   // solution). On a positive cycle they are switched off again, the previous solution is
@@ -98,6 +103,8 @@ class ConstraintGraph {
     return e;
   }
   void computeLatest();
+  void link(std::span<const int> soft_equalities);
+  void unlink(std::span<const int> soft_equalities);
   // Rigid groups: points tied by equalities (hard ones and soft ones switched on), as a
   // union-find with each point's offset from its group's root.
   int find(int node);
