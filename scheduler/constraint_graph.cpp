@@ -27,24 +27,6 @@ void ConstraintGraph::reset() {
   addNode();
 }
 
-int ConstraintGraph::addNode(int owner) {
-  const int node = addNode();
-  nodes_v_.back().bounded = true;
-  nodes_v_.back().bound_owner = owner;
-  return node;
-}
-
-int ConstraintGraph::addNode() {
-  nodes_v_.push_back({-1, -1, -1, -1, 0, kNoOwner, false, nodes_, 0.0});
-  latest_.push_back(kUnbounded);
-  const size_t words = static_cast<size_t>(nodes_ / 64 + 1);
-  if (pass_.size() < words) {
-    pass_.resize(words, 0);
-    next_pass_.resize(words, 0);
-  }
-  return nodes_++;
-}
-
 bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
   int v = node;
   for (int i = 0; i <= max_steps; ++i) {

@@ -14,6 +14,7 @@
 // not allocate in the steady state.
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -26,10 +27,10 @@ class ConstraintGraph {
   ConstraintGraph() { addNode(); }
   // Back to a single node (the block start) and no edges, keeping capacity.
   void reset();
-  int addNode();
+  int addNode() { return add(false, kNoOwner); }
   // A node with t >= t[0] (a point no earlier than the block start), owned by owner: the same
   // as addNode() and addEdge(0, node, 0, owner), without scanning that edge in every solve.
-  int addNode(int owner);
+  int addNode(int owner) { return add(true, owner); }
   int nodeCount() const { return nodes_; }
 
   // t[to] >= t[from] + weight_s. Returns the edge index.
@@ -78,6 +79,15 @@ class ConstraintGraph {
     double dist;
     int pred;
   };
+  int add(bool bounded, int owner) {
+    nodes_v_.push_back({-1, -1, -1, -1, 0, owner, bounded, nodes_, 0.0});
+    latest_.push_back(std::numeric_limits<double>::infinity());
+    if ((nodes_ & 63) == 0 && pass_.size() <= static_cast<size_t>(nodes_ >> 6)) {
+      pass_.push_back(0);
+      next_pass_.push_back(0);
+    }
+    return nodes_++;
+  }
   int addPair(int a, int b, double offset_s, int owner, bool soft) {
     int first = add(b, a, offset_s, owner, soft);
     add(a, b, -offset_s, owner, soft);

@@ -31,8 +31,8 @@ bool isVowel(char c) { return (kClasses[static_cast<unsigned char>(c)] & kVowel)
 // allocation. wordStarts() feeds it while it splits the text, so a speech is read once.
 class SyllableCounter {
  public:
-  void feed(unsigned char u) {
-    const uint8_t cls = kClasses[u];
+  void feed(unsigned char u) { feed(u, kClasses[u]); }
+  void feed(unsigned char u, uint8_t cls) {
     if (cls & kDigit) {
       ++digits_;
       return;
@@ -94,7 +94,11 @@ void TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::
     while (i < n && isSpace(p[i])) ++i;
     if (i >= n) break;
     SyllableCounter counter;
-    for (; i < n && !isSpace(p[i]); ++i) counter.feed(p[i]);
+    for (; i < n; ++i) {
+      const uint8_t cls = kClasses[p[i]];
+      if (cls & kSpace) break;
+      counter.feed(p[i], cls);
+    }
     int syl = counter.count();
     double slot = syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
     const unsigned char last = p[i - 1];
