@@ -69,6 +69,12 @@ bool sameKey(std::string_view key, const markup::SyncRef& ref) {
   return n == ref.iteration && key[sync.size() + 1] != '0';
 }
 
+// Part of a target behaviour's phase chain copied into a behaviour's own graph.
+struct LocalSpan {
+  int behavior, first_key, last_key;
+  int base;  // node of first_key in the local graph; -1 when not copied
+};
+
 // Working memory of the solver, one per thread, reused block after block so that scheduling
 // does not allocate in the steady state.
 struct Scratch {
@@ -82,6 +88,8 @@ struct Scratch {
   std::vector<int> soft;  // soft edges being tried
   SpeechTimes speech;
   ConstraintGraph graph;
+  ConstraintGraph local;  // one behaviour alone (dropSelfContradictions)
+  std::vector<LocalSpan> local_spans;
 };
 
 // Edge owners: behaviour b internal = 2b, behaviour b's own timing attributes = 2b+1,
@@ -147,6 +155,7 @@ class BlockSolver {
   void declareSoft(ConstraintGraph& g);
   void addSoft(ConstraintGraph& g, int first_tier);
   bool dropForCycle(const std::vector<int>& owners);
+  bool dropSelfContradictions();
   bool channelConflicts(const std::vector<double>& t);
   int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
   int findBehavior(std::string_view id) const {
@@ -175,8 +184,17 @@ class BlockSolver {
   }
   void drop(int b, BmlWarning type, markup::Severity severity, SourcePos pos, std::string message) {
     state_[b].dropped = true;
+    required_dropped_ = required_dropped_ || b_.behaviors[b].required;
     diag_.report(severity, type, {}, ctx_.file, pos, std::move(message), qualified(b_, b_.behaviors[b]));
   }
+  // A required behaviour was dropped (for any reason, also as a dependent of a dropped one):
+  // the block fails, as the reader fails it for a required behaviour it cannot read.
+  bool failRequired() {
+    diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file, b_.pos,
+                 "block " + b_.id + ": a required behaviour cannot be scheduled; block dropped", b_.id);
+    return false;
+  }
+  bool required_dropped_ = false;
 
   std::shared_ptr<const markup::Block> block_;
   const markup::Block& b_;
@@ -504,6 +522,84 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   }
 }
 
+// A behaviour whose timing attributes contradict its own phases, or the phases of what they
+// refer to (start="2" end="1"; stroke and relax on one marker; start and end on another
+// behaviour's end and start), is dropped whatever else the block holds: its attributes are the
+// only ones on that cycle. Each is found with a graph of the behaviour and the part of each
+// target's phase chain between the points it refers to (when short), and all are dropped at
+// once, where dropping one per failed solve of the whole block costs a solve per such
+// behaviour. Only after the block's graph has failed: a block that fits pays nothing.
+bool BlockSolver::dropSelfContradictions() {
+  constexpr int kMaxTargetSpan = 64;
+  ConstraintGraph& lg = x_.local;
+  auto& spans = x_.local_spans;
+  bool any = false;
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const markup::Behavior& beh = b_.behaviors[i];
+    if (state_[i].dropped || beh.required || beh.syncs.size() < 2) continue;
+    const int b = static_cast<int>(i);
+    const ResolvedBinding* resolved = x_.bindings.data() + state_[i].first_binding;
+    const size_t count = beh.syncs.size();
+    // The key range each target behaviour is referred to over.
+    spans.clear();
+    for (size_t k = 0; k < count; ++k) {
+      const ResolvedBinding& r = resolved[k];
+      if (r.target < 0 || r.target == b) continue;
+      auto it = std::find_if(spans.begin(), spans.end(), [&](const LocalSpan& sp) { return sp.behavior == r.target; });
+      if (it == spans.end()) {
+        spans.push_back({r.target, r.target_key, r.target_key, 0});
+      } else {
+        it->first_key = std::min(it->first_key, r.target_key);
+        it->last_key = std::max(it->last_key, r.target_key);
+      }
+    }
+    lg.reset();
+    // Bare times and other blocks' points are fixed offsets from the block start (node 0),
+    // unless the block shifts to a free origin.
+    const int origin = shiftsToOrigin() ? lg.addNode(0) : 0;
+    auto chain = [&](int beh_index, int first_key, int last_key) {
+      const int base = lg.nodeCount();
+      for (int k = first_key; k <= last_key; ++k) lg.addNode(0);
+      auto segs = segments(beh_index);
+      for (int k = first_key; k < last_key; ++k) {
+        const int from = base + (k - first_key);
+        lg.addEdge(from, from + 1, segs[static_cast<size_t>(k)].min_s, 0);
+        if (segs[static_cast<size_t>(k)].max_s < 1e8) lg.addEdge(from + 1, from, -segs[static_cast<size_t>(k)].max_s, 0);
+      }
+      return base;
+    };
+    const int own = chain(b, 0, static_cast<int>(state_[i].key_count) - 1);
+    for (LocalSpan& sp : spans) {
+      if (sp.last_key - sp.first_key > kMaxTargetSpan) {
+        sp.base = -1;  // too long to copy: its points are free, each its own node
+        continue;
+      }
+      sp.base = chain(sp.behavior, sp.first_key, sp.last_key);
+    }
+    for (size_t k = 0; k < count; ++k) {
+      const ResolvedBinding& r = resolved[k];
+      int target = origin;
+      double offset = beh.syncs[k].ref.offset_s;
+      if (r.target == ResolvedBinding::kExternal) {
+        target = 0;
+        offset += r.absolute;
+      } else if (r.target == b) {
+        target = own + r.target_key;
+      } else if (r.target >= 0) {
+        auto it = std::find_if(spans.begin(), spans.end(), [&](const LocalSpan& sp) { return sp.behavior == r.target; });
+        target = it->base >= 0 ? it->base + (r.target_key - it->first_key) : lg.addNode(0);
+      }
+      lg.addEquality(own + r.own_key, target, offset, 0);
+    }
+    if (lg.solve()) continue;
+    drop(b, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, beh.pos,
+         beh.id + ": its timing attributes contradict its phase durations or those of what they refer to; "
+                  "behaviour dropped");
+    any = true;
+  }
+  return any;
+}
+
 bool BlockSolver::dropForCycle(const std::vector<int>& owners) {
   const int n = owners_.n;
   int victim = -1;
@@ -557,8 +653,10 @@ bool BlockSolver::channelConflicts(const std::vector<double>& t) {
 bool BlockSolver::run(BlockPlan& out) {
   prepare();
   const size_t limit = b_.behaviors.size() + b_.constraints.size() + 2;
+  bool self_checked = false;
   for (size_t attempt = 0; attempt <= limit; ++attempt) {
     cascade();
+    if (required_dropped_) return failRequired();
     // One graph per thread, reused block after block so its buffers keep their capacity.
     ConstraintGraph& g = x_.graph;
     g.reset();
@@ -574,6 +672,11 @@ bool BlockSolver::run(BlockPlan& out) {
           if (seg.tier == kSpeechTier) speech.push_back(seg.soft_edge);
     const bool speech_on = !speech.empty() && g.solveWith(speech);
     if (!speech_on && !g.solve()) {
+      if (!self_checked) {
+        self_checked = true;
+        if (dropSelfContradictions()) continue;
+        // The failed solve's cycle is still the one to break.
+      }
       if (dropForCycle(g.cycleOwners())) continue;
       diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file, b_.pos,
                    "block " + b_.id + ": its required behaviours and constraints cannot all be met; block dropped",
@@ -583,6 +686,7 @@ bool BlockSolver::run(BlockPlan& out) {
     addSoft(g, speech_on ? kSpeechTier + 1 : kSpeechTier);
     const std::vector<double>& t = g.times();
     if (channelConflicts(t)) continue;
+    if (required_dropped_) return failRequired();
     out.behaviors.clear();
     out.syncs.clear();
     out.syncs.reserve(x_.keys.size());

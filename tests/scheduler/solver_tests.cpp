@@ -328,3 +328,52 @@ TEST_CASE("bml10NegativeStartIsDropped") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("scheduler") {
+
+TEST_CASE("selfContradictingBehavioursAreDroppedTogetherAndTheRestKept") {
+  // Stroke and relax on one point (no room for the post-stroke phases), and start/end on
+  // another behaviour's end/start: each contradicts itself, whatever else the block holds.
+  markup::Block b;
+  b.behaviors.push_back(behavior("g0", markup::BehaviorType::Gesture, "BEAT"));
+  constexpr int kCount = 200;
+  for (int i = 1; i <= kCount; ++i) {
+    auto g = behavior("g" + std::to_string(i), markup::BehaviorType::Gesture, "BEAT");
+    bind(g, "stroke", ref("g0", "end", 0.1 * i));
+    bind(g, "relax", ref("g0", "end", 0.1 * i));
+    b.behaviors.push_back(g);
+  }
+  auto h = behavior("h1", markup::BehaviorType::Head, "NOD");
+  bind(h, "start", ref("g0", "end"));
+  bind(h, "end", ref("g0", "start"));
+  b.behaviors.push_back(h);
+  auto fine = behavior("h2", markup::BehaviorType::Head, "NOD");
+  bind(fine, "start", ref("g0", "end"));
+  b.behaviors.push_back(fine);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  REQUIRE(s.plan.behaviors.size() == 2);
+  CHECK(s.plan.ir(s.plan.behaviors[0]).id == "g0");
+  CHECK(s.plan.ir(s.plan.behaviors[1]).id == "h2");
+  REQUIRE(s.diags.size() == kCount + 1);
+  for (const auto& d : s.diags.items()) {
+    CHECK(d.bml_type == markup::BmlWarning::IMPOSSIBLE_TO_SCHEDULE);
+    CHECK(d.feedback_id != "bml1:g0");
+    CHECK(d.feedback_id != "bml1:h2");
+  }
+  CHECK(s.plan.timeOf("h2", "start") == doctest::Approx(s.plan.timeOf("g0", "end")));
+}
+
+TEST_CASE("aRequiredSelfContradictionStillFailsTheBlock") {
+  markup::Block b;
+  b.behaviors.push_back(behavior("g0", markup::BehaviorType::Gesture, "BEAT"));
+  auto h = behavior("h1", markup::BehaviorType::Head, "NOD");
+  h.required = true;
+  bind(h, "start", ref("g0", "end"));
+  bind(h, "end", ref("g0", "start"));
+  b.behaviors.push_back(h);
+  Solved s = solve(b);
+  CHECK_FALSE(s.ok);
+}
+
+}  // TEST_SUITE
