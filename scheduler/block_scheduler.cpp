@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "scheduler/constraint_graph.h"
@@ -69,6 +70,12 @@ bool sameKey(std::string_view key, const markup::SyncRef& ref) {
   return n == ref.iteration && key[sync.size() + 1] != '0';
 }
 
+// A constraint's term in a graph: t[node] + offset.
+struct Term {
+  int node;
+  double offset;
+};
+
 // Part of a target behaviour's phase chain copied into a behaviour's own graph.
 struct LocalSpan {
   int behavior, first_key, last_key;
@@ -90,6 +97,11 @@ struct Scratch {
   ConstraintGraph graph;
   ConstraintGraph local;  // one behaviour alone (dropSelfContradictions)
   std::vector<LocalSpan> local_spans;
+  std::vector<int> local_named;
+  std::vector<Term> terms;
+  std::vector<std::vector<int>> dependents;  // per behaviour, who refers to it (dropCost)
+  std::vector<uint8_t> seen;
+  std::vector<int> stack;
 };
 
 // Edge owners: behaviour b internal = 2b, behaviour b's own timing attributes = 2b+1,
@@ -155,7 +167,23 @@ class BlockSolver {
   void declareSoft(ConstraintGraph& g);
   void addSoft(ConstraintGraph& g, int first_tier);
   bool dropForCycle(const std::vector<int>& owners);
-  bool dropSelfContradictions();
+  int dropCost(int v, int limit);
+  bool dependents_built_ = false;
+  struct Located {
+    int behavior;  // or ResolvedBinding::kAtStart / kExternal
+    int key;
+    double absolute_s;
+  };
+  bool locate(const markup::SyncRef& ref, Located& out) const;
+  template <class Resolve>
+  void addConstraint(ConstraintGraph& g, size_t c, Resolve resolve);
+  bool breakLocalConflicts();
+  void localBegin();
+  void localInclude(int beh, int first_key, int last_key);
+  void localMaterialize(int whole);
+  int localNode(const Located& at, double& offset);
+  void localBindings(int beh);
+  int local_origin_ = 0;
   bool channelConflicts(const std::vector<double>& t);
   int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
   int findBehavior(std::string_view id) const {
@@ -367,25 +395,41 @@ bool BlockSolver::cascade() {
 
 // Node of a reference, or 0 (block start) with external_offset set for block-start and
 // cross-block references. -1 when it cannot be resolved (dropped or unknown).
+// Where a reference points: a behaviour and key index, or (behavior kAtStart) the block
+// start, or (kExternal) another block's point, absolute_s after this block's start. False
+// when it cannot be resolved (unknown, or dropped).
+bool BlockSolver::locate(const markup::SyncRef& ref, Located& out) const {
+  out = {ResolvedBinding::kAtStart, 0, 0.0};
+  if (ref.isBlockStart()) return true;
+  if (!ref.block.empty() && ref.block != b_.id) {
+    std::optional<double> t = ctx_.external ? ctx_.external(ref) : std::nullopt;
+    if (!t) return false;
+    out = {ResolvedBinding::kExternal, 0, *t - ctx_.block_start_s};
+    return true;
+  }
+  int target = findBehavior(ref.behavior);
+  if (target < 0 || state_[target].dropped) return false;
+  int k = keyIndex(target, ref);
+  if (k < 0) return false;
+  out = {target, k, 0.0};
+  return true;
+}
+
 int BlockSolver::nodeOf(const markup::SyncRef& ref, bool& is_absolute, double& absolute_s) const {
+  Located at;
   is_absolute = false;
   absolute_s = 0.0;
-  if (ref.isBlockStart()) {
+  if (!locate(ref, at)) return -1;
+  if (at.behavior == ResolvedBinding::kAtStart) {
     is_absolute = true;
     return origin_;
   }
-  if (!ref.block.empty() && ref.block != b_.id) {
-    std::optional<double> t = ctx_.external ? ctx_.external(ref) : std::nullopt;
-    if (!t) return -1;
+  if (at.behavior == ResolvedBinding::kExternal) {
     is_absolute = true;
-    absolute_s = *t - ctx_.block_start_s;
+    absolute_s = at.absolute_s;
     return 0;
   }
-  int target = findBehavior(ref.behavior);
-  if (target < 0 || state_[target].dropped) return -1;
-  int k = keyIndex(target, ref);
-  if (k < 0) return -1;
-  return state_[target].first_node + k;
+  return state_[at.behavior].first_node + at.key;
 }
 
 void BlockSolver::buildHard(ConstraintGraph& g) {
@@ -428,53 +472,52 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
   }
   for (size_t c = 0; c < b_.constraints.size(); ++c) {
     if (x_.constraint_dropped[c]) continue;
-    const auto& con = b_.constraints[c];
-    struct Term {
-      int node;
-      double offset;
-    };
-    auto resolve = [&](const markup::SyncRef& r, Term& out_term) {
+    addConstraint(g, c, [&](const markup::SyncRef& r, Term& out_term) {
       bool absolute;
       double abs_s;
       int n = nodeOf(r, absolute, abs_s);
       if (n < 0) return false;
       out_term = {n, r.offset_s + abs_s};
       return true;
-    };
-    std::vector<Term> terms;
-    for (const auto& t : con.terms) {
-      Term term;
-      if (resolve(t, term)) terms.push_back(term);
-    }
-    int owner = owners_.constraint(static_cast<int>(c));
-    if (con.kind == markup::ConstraintKind::Synchronize) {
-      Term anchor;
-      size_t first = 0;
-      if (con.has_ref) {
-        if (!resolve(con.ref, anchor)) continue;
-      } else {
-        if (terms.empty()) continue;
-        anchor = terms[0];
-        first = 1;
-      }
-      for (size_t k = first; k < terms.size(); ++k)
-        g.addEquality(terms[k].node, anchor.node, anchor.offset - terms[k].offset, owner);
+    });
+  }
+}
+
+// The edges of constraint c; resolve maps a reference to a node of g and an offset.
+template <class Resolve>
+void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
+  const auto& con = b_.constraints[c];
+  std::vector<Term>& terms = x_.terms;
+  terms.clear();
+  for (const auto& t : con.terms) {
+    Term term;
+    if (resolve(t, term)) terms.push_back(term);
+  }
+  int owner = owners_.constraint(static_cast<int>(c));
+  if (con.kind == markup::ConstraintKind::Synchronize) {
+    Term anchor;
+    size_t first = 0;
+    if (con.has_ref) {
+      if (!resolve(con.ref, anchor)) return;
     } else {
-      Term ref;
-      if (!con.has_ref || !resolve(con.ref, ref)) continue;
-      for (const Term& t : terms) {
-        if (con.kind == markup::ConstraintKind::Before)
-          g.addEdge(t.node, ref.node, t.offset - ref.offset, owner);  // t + o <= ref + o_r
-        else
-          g.addEdge(ref.node, t.node, ref.offset - t.offset, owner);  // t + o >= ref + o_r
-      }
+      if (terms.empty()) return;
+      anchor = terms[0];
+      first = 1;
+    }
+    for (size_t k = first; k < terms.size(); ++k)
+      g.addEquality(terms[k].node, anchor.node, anchor.offset - terms[k].offset, owner);
+  } else {
+    Term ref;
+    if (!con.has_ref || !resolve(con.ref, ref)) return;
+    for (const Term& t : terms) {
+      if (con.kind == markup::ConstraintKind::Before)
+        g.addEdge(t.node, ref.node, t.offset - ref.offset, owner);  // t + o <= ref + o_r
+      else
+        g.addEdge(ref.node, t.node, ref.offset - t.offset, owner);  // t + o >= ref + o_r
     }
   }
 }
 
-// Every phase default as a soft equality, declared with the hard edges so the graph's rows
-// are built once; tier by tier, then behaviour and segment order, the order addSoft() tries
-// them in.
 void BlockSolver::declareSoft(ConstraintGraph& g) {
   for (int tier = 0; tier < kTierCount; ++tier)
     for (size_t i = 0; i < state_.size(); ++i) {
@@ -522,101 +565,191 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   }
 }
 
-// A behaviour whose timing attributes contradict its own phases, or the phases of what they
-// refer to (start="2" end="1"; stroke and relax on one marker; start and end on another
-// behaviour's end and start), is dropped whatever else the block holds: its attributes are the
-// only ones on that cycle. Each is found with a graph of the behaviour and the part of each
-// target's phase chain between the points it refers to (when short), and all are dropped at
-// once, where dropping one per failed solve of the whole block costs a solve per such
-// behaviour. Only after the block's graph has failed: a block that fits pays nothing.
-bool BlockSolver::dropSelfContradictions() {
-  constexpr int kMaxTargetSpan = 64;
+// After a failed solve of the whole block, conflicts that lie within one behaviour and what
+// it refers to (start="2" end="1"; stroke and relax on one marker; start and end on another
+// behaviour's end and start), or within one constraint and the behaviours it names, are each
+// found in a small graph of just those parts, and all are broken at once, by the same rule as
+// a cycle of the whole graph (dropForCycle; the owners are the block's). Cycle by cycle, each
+// would cost a solve of the whole block: thousands of such conflicts took minutes. A block
+// that fits pays nothing.
+void BlockSolver::localBegin() {
+  x_.local.reset();
+  x_.local_spans.clear();
+  local_origin_ = shiftsToOrigin() ? x_.local.addNode(ConstraintGraph::kNoOwner) : 0;
+}
+
+// Asks for behaviour beh's keys first_key..last_key in the local graph.
+void BlockSolver::localInclude(int beh, int first_key, int last_key) {
+  for (LocalSpan& sp : x_.local_spans)
+    if (sp.behavior == beh) {
+      sp.first_key = std::min(sp.first_key, first_key);
+      sp.last_key = std::max(sp.last_key, last_key);
+      return;
+    }
+  x_.local_spans.push_back({beh, first_key, last_key, -1});
+}
+
+// Creates the chains asked for: a span longer than kMaxLocalSpan (a long speech) is not
+// copied, its points then are free nodes.
+void BlockSolver::localMaterialize(int whole) {
+  constexpr int kMaxLocalSpan = 64;
   ConstraintGraph& lg = x_.local;
-  auto& spans = x_.local_spans;
+  for (LocalSpan& sp : x_.local_spans) {
+    if (sp.behavior != whole && sp.last_key - sp.first_key > kMaxLocalSpan) continue;
+    sp.base = lg.nodeCount();
+    const int owner = owners_.internal(sp.behavior);
+    for (int k = sp.first_key; k <= sp.last_key; ++k) lg.addNode(owner);
+    auto segs = segments(sp.behavior);
+    for (int k = sp.first_key; k < sp.last_key; ++k) {
+      const int from = sp.base + (k - sp.first_key);
+      lg.addEdge(from, from + 1, segs[static_cast<size_t>(k)].min_s, owner);
+      if (segs[static_cast<size_t>(k)].max_s < 1e8) lg.addEdge(from + 1, from, -segs[static_cast<size_t>(k)].max_s, owner);
+    }
+  }
+}
+
+// Node of a located point in the local graph, and the offset to add for fixed points.
+int BlockSolver::localNode(const Located& at, double& offset) {
+  if (at.behavior == ResolvedBinding::kAtStart) return local_origin_;
+  if (at.behavior == ResolvedBinding::kExternal) {
+    offset += at.absolute_s;
+    return 0;
+  }
+  for (const LocalSpan& sp : x_.local_spans)
+    if (sp.behavior == at.behavior && sp.base >= 0 && at.key >= sp.first_key && at.key <= sp.last_key)
+      return sp.base + (at.key - sp.first_key);
+  return x_.local.addNode(ConstraintGraph::kNoOwner);  // a free point
+}
+
+void BlockSolver::localBindings(int beh) {
+  const ResolvedBinding* resolved = x_.bindings.data() + state_[beh].first_binding;
+  for (const auto& bind : b_.behaviors[beh].syncs) {
+    const ResolvedBinding& r = *resolved++;
+    double offset = bind.ref.offset_s, own_offset = 0.0;
+    const int own = localNode({beh, r.own_key, 0.0}, own_offset);
+    const int target = localNode({r.target, r.target_key, r.absolute}, offset);
+    x_.local.addEquality(own, target, offset, owners_.binding(beh));
+  }
+}
+
+bool BlockSolver::breakLocalConflicts() {
   bool any = false;
+  // One behaviour with its timing attributes: its whole chain and the parts of its targets'.
   for (size_t i = 0; i < state_.size(); ++i) {
-    const markup::Behavior& beh = b_.behaviors[i];
-    if (state_[i].dropped || beh.required || beh.syncs.size() < 2) continue;
     const int b = static_cast<int>(i);
+    const markup::Behavior& beh = b_.behaviors[i];
+    if (state_[i].dropped || beh.syncs.empty()) continue;
     const ResolvedBinding* resolved = x_.bindings.data() + state_[i].first_binding;
-    const size_t count = beh.syncs.size();
-    // The key range each target behaviour is referred to over.
-    spans.clear();
-    for (size_t k = 0; k < count; ++k) {
-      const ResolvedBinding& r = resolved[k];
-      if (r.target < 0 || r.target == b) continue;
-      auto it = std::find_if(spans.begin(), spans.end(), [&](const LocalSpan& sp) { return sp.behavior == r.target; });
-      if (it == spans.end()) {
-        spans.push_back({r.target, r.target_key, r.target_key, 0});
-      } else {
-        it->first_key = std::min(it->first_key, r.target_key);
-        it->last_key = std::max(it->last_key, r.target_key);
-      }
-    }
-    lg.reset();
-    // Bare times and other blocks' points are fixed offsets from the block start (node 0),
-    // unless the block shifts to a free origin.
-    const int origin = shiftsToOrigin() ? lg.addNode(0) : 0;
-    auto chain = [&](int beh_index, int first_key, int last_key) {
-      const int base = lg.nodeCount();
-      for (int k = first_key; k <= last_key; ++k) lg.addNode(0);
-      auto segs = segments(beh_index);
-      for (int k = first_key; k < last_key; ++k) {
-        const int from = base + (k - first_key);
-        lg.addEdge(from, from + 1, segs[static_cast<size_t>(k)].min_s, 0);
-        if (segs[static_cast<size_t>(k)].max_s < 1e8) lg.addEdge(from + 1, from, -segs[static_cast<size_t>(k)].max_s, 0);
-      }
-      return base;
+    bool self = false;
+    for (size_t k = 0; k < beh.syncs.size(); ++k) self = self || resolved[k].target == b;
+    if (beh.syncs.size() < 2 && !self) continue;  // one equality to the outside closes no cycle
+    localBegin();
+    localInclude(b, 0, static_cast<int>(state_[i].key_count) - 1);
+    for (size_t k = 0; k < beh.syncs.size(); ++k)
+      if (resolved[k].target >= 0) localInclude(resolved[k].target, resolved[k].target_key, resolved[k].target_key);
+    localMaterialize(b);
+    localBindings(b);
+    if (x_.local.solve()) continue;
+    if (!dropForCycle(x_.local.cycleOwners())) return any;  // a required conflict: the block fails
+    any = true;
+  }
+  // One constraint with the behaviours it names, their timing attributes among themselves.
+  for (size_t c = 0; c < b_.constraints.size(); ++c) {
+    if (x_.constraint_dropped[c]) continue;
+    const auto& con = b_.constraints[c];
+    auto& named = x_.local_named;
+    named.clear();
+    auto note = [&](const markup::SyncRef& r) {
+      Located at;
+      if (!locate(r, at)) return;  // the whole-graph build skips it too
+      if (at.behavior >= 0 && std::find(named.begin(), named.end(), at.behavior) == named.end())
+        named.push_back(at.behavior);
     };
-    const int own = chain(b, 0, static_cast<int>(state_[i].key_count) - 1);
-    for (LocalSpan& sp : spans) {
-      if (sp.last_key - sp.first_key > kMaxTargetSpan) {
-        sp.base = -1;  // too long to copy: its points are free, each its own node
-        continue;
-      }
-      sp.base = chain(sp.behavior, sp.first_key, sp.last_key);
-    }
-    for (size_t k = 0; k < count; ++k) {
-      const ResolvedBinding& r = resolved[k];
-      int target = origin;
-      double offset = beh.syncs[k].ref.offset_s;
-      if (r.target == ResolvedBinding::kExternal) {
-        target = 0;
-        offset += r.absolute;
-      } else if (r.target == b) {
-        target = own + r.target_key;
-      } else if (r.target >= 0) {
-        auto it = std::find_if(spans.begin(), spans.end(), [&](const LocalSpan& sp) { return sp.behavior == r.target; });
-        target = it->base >= 0 ? it->base + (r.target_key - it->first_key) : lg.addNode(0);
-      }
-      lg.addEquality(own + r.own_key, target, offset, 0);
-    }
-    if (lg.solve()) continue;
-    drop(b, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, beh.pos,
-         beh.id + ": its timing attributes contradict its phase durations or those of what they refer to; "
-                  "behaviour dropped");
+    for (const auto& t : con.terms) note(t);
+    if (con.has_ref) note(con.ref);
+    if (named.empty()) continue;
+    localBegin();
+    for (int m : named) localInclude(m, 0, static_cast<int>(state_[m].key_count) - 1);
+    localMaterialize(-1);
+    for (int m : named) localBindings(m);
+    addConstraint(x_.local, c, [&](const markup::SyncRef& r, Term& out_term) {
+      Located at;
+      if (!locate(r, at)) return false;
+      double offset = r.offset_s;
+      out_term.node = localNode(at, offset);
+      out_term.offset = offset;
+      return true;
+    });
+    if (x_.local.solve()) continue;
+    if (!dropForCycle(x_.local.cycleOwners())) return any;
     any = true;
   }
   return any;
 }
 
+// What dropping behaviour v costs: v and every behaviour that refers to it, directly or not
+// (they cascade); kRequiredCost when a required behaviour is among them (the block would fail).
+// The count stops past limit: only whether v beats a candidate that costs limit matters.
+int BlockSolver::dropCost(int v, int limit) {
+  constexpr int kRequiredCost = std::numeric_limits<int>::max();
+  auto& dependents = x_.dependents;
+  if (!dependents_built_) {
+    // Who refers to whom, from the timing attributes resolved by cascade(); built on the first
+    // conflict only.
+    dependents.assign(state_.size(), {});
+    for (size_t i = 0; i < state_.size(); ++i) {
+      if (state_[i].dropped) continue;
+      const ResolvedBinding* r = x_.bindings.data() + state_[i].first_binding;
+      for (size_t k = 0; k < b_.behaviors[i].syncs.size(); ++k)
+        if (r[k].target >= 0 && r[k].target != static_cast<int>(i)) dependents[static_cast<size_t>(r[k].target)].push_back(static_cast<int>(i));
+    }
+    dependents_built_ = true;
+  }
+  auto& seen = x_.seen;
+  seen.assign(state_.size(), 0);
+  auto& stack = x_.stack;
+  stack.assign(1, v);
+  seen[static_cast<size_t>(v)] = 1;
+  int cost = 0;
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    if (state_[u].dropped) continue;
+    if (b_.behaviors[u].required) return kRequiredCost;
+    if (++cost > limit) return cost;
+    for (int d : dependents[static_cast<size_t>(u)])
+      if (!seen[static_cast<size_t>(d)]) seen[static_cast<size_t>(d)] = 1, stack.push_back(d);
+  }
+  return cost;
+}
+
+// Breaks a positive cycle: drops the behaviour on it whose loss costs fewest behaviours (itself
+// and those that refer to it), preferring one whose own timing attributes are on the cycle over
+// one whose phases are, then the latest; else a non-required constraint on it; else, when only
+// behaviours whose loss fails the block are left, the latest of those (the block then fails).
+// False when nothing on the cycle may go.
 bool BlockSolver::dropForCycle(const std::vector<int>& owners) {
+  constexpr int kRequiredCost = std::numeric_limits<int>::max();
   const int n = owners_.n;
-  int victim = -1;
-  // 1. A non-required behaviour whose own timing attributes are on the cycle (latest first).
-  for (int o : owners)
-    if (o >= 0 && o < 2 * n && (o & 1) && !b_.behaviors[o / 2].required) victim = std::max(victim, o / 2);
-  // 2. A non-required behaviour whose phases are on the cycle.
-  if (victim < 0)
-    for (int o : owners)
-      if (o >= 0 && o < 2 * n && !b_.behaviors[o / 2].required) victim = std::max(victim, o / 2);
-  if (victim >= 0) {
+  int victim = -1, victim_cost = 0;
+  bool victim_binding = false;
+  for (int o : owners) {
+    if (o < 0 || o >= 2 * n) continue;
+    const int v = o / 2;
+    const bool binding = (o & 1) != 0;
+    if (b_.behaviors[v].required || state_[v].dropped) continue;
+    const int cost = dropCost(v, victim < 0 ? kRequiredCost - 1 : victim_cost);
+    const bool better = victim < 0 || cost < victim_cost ||
+                        (cost == victim_cost && (binding > victim_binding || (binding == victim_binding && v > victim)));
+    if (better) victim = v, victim_cost = cost, victim_binding = binding;
+  }
+  auto dropVictim = [&] {
     drop(victim, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, b_.behaviors[victim].pos,
          b_.behaviors[victim].id + ": its timing contradicts other constraints of block " + b_.id +
              "; behaviour dropped");
     return true;
-  }
-  // 3. A non-required constraint.
+  };
+  if (victim >= 0 && victim_cost != kRequiredCost) return dropVictim();
   for (int o : owners) {
     if (o >= 2 * n && !b_.constraints[o - 2 * n].required) {
       x_.constraint_dropped[o - 2 * n] = true;
@@ -625,6 +758,7 @@ bool BlockSolver::dropForCycle(const std::vector<int>& owners) {
       return true;
     }
   }
+  if (victim >= 0) return dropVictim();
   return false;
 }
 
@@ -674,7 +808,7 @@ bool BlockSolver::run(BlockPlan& out) {
     if (!speech_on && !g.solve()) {
       if (!self_checked) {
         self_checked = true;
-        if (dropSelfContradictions()) continue;
+        if (breakLocalConflicts()) continue;
         // The failed solve's cycle is still the one to break.
       }
       if (dropForCycle(g.cycleOwners())) continue;

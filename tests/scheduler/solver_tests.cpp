@@ -364,6 +364,35 @@ TEST_CASE("selfContradictingBehavioursAreDroppedTogetherAndTheRestKept") {
   CHECK(s.plan.timeOf("h2", "start") == doctest::Approx(s.plan.timeOf("g0", "end")));
 }
 
+TEST_CASE("manyConstraintConflictsAreBrokenTogetherByTheCycleRule") {
+  // Each pair: h ends before g starts, but h starts at g's end. The cycle rule drops the
+  // behaviour whose own timing attribute is on the cycle (h), never g, and never a constraint.
+  markup::Block b;
+  constexpr int kPairs = 100;
+  for (int i = 0; i < kPairs; ++i) {
+    const std::string n = std::to_string(i);
+    auto g = behavior("g" + n, markup::BehaviorType::Gesture, "BEAT");
+    bind(g, "start", blockAt(0.5 * i));
+    b.behaviors.push_back(g);
+    auto h = behavior("h" + n, markup::BehaviorType::Head, "NOD");
+    bind(h, "start", ref("g" + n, "end"));
+    b.behaviors.push_back(h);
+    markup::Constraint c;
+    c.kind = markup::ConstraintKind::Before;
+    c.has_ref = true;
+    c.ref = ref("g" + n, "start");
+    c.terms.push_back(ref("h" + n, "end"));
+    b.constraints.push_back(c);
+  }
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  REQUIRE(s.plan.behaviors.size() == kPairs);
+  for (const auto& pb : s.plan.behaviors) CHECK(s.plan.ir(pb).id[0] == 'g');
+  REQUIRE(s.diags.size() == kPairs);
+  for (const auto& d : s.diags.items()) CHECK(d.feedback_id.rfind("bml1:h", 0) == 0);
+  CHECK(s.plan.timeOf("g7", "start") == doctest::Approx(3.5));
+}
+
 TEST_CASE("aRequiredSelfContradictionStillFailsTheBlock") {
   markup::Block b;
   b.behaviors.push_back(behavior("g0", markup::BehaviorType::Gesture, "BEAT"));
