@@ -393,6 +393,30 @@ TEST_CASE("manyConstraintConflictsAreBrokenTogetherByTheCycleRule") {
   CHECK(s.plan.timeOf("g7", "start") == doctest::Approx(3.5));
 }
 
+TEST_CASE("speechDefaultThatCannotFitIsDroppedAloneTheRestOfTheSpeechKeepsItsLength") {
+  // The first speech segment is forced to 0.3 s (within its stretch limits, not its default):
+  // the hard solve with every speech default fails and the tiers decide, segment by segment.
+  markup::Block b;
+  auto sp = behavior("s1", markup::BehaviorType::Speech);
+  sp.text = "Welcome ladies and gentlemen";
+  sp.markers.push_back({"tm1", 1, std::numeric_limits<double>::quiet_NaN(), {}});
+  bind(sp, "start", blockAt(0.0));
+  b.behaviors.push_back(sp);
+  auto g = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
+  bind(g, "stroke", blockAt(0.3));
+  b.behaviors.push_back(g);
+  markup::Constraint c;
+  c.terms = {ref("s1", "tm1"), ref("g1", "stroke")};
+  b.constraints.push_back(c);
+  Solved s = solve(b);
+  REQUIRE(s.ok);
+  CHECK(s.diags.size() == 0);
+  const auto starts = scheduler::TextSpeechModel::wordStarts(sp.text);
+  REQUIRE(starts[1] != doctest::Approx(0.3));  // the default does not fit
+  CHECK(s.at("s1", "tm1") == doctest::Approx(0.3));
+  CHECK(s.at("s1", "end") - s.at("s1", "tm1") == doctest::Approx(starts.back() - starts[1]));
+}
+
 TEST_CASE("aRequiredSelfContradictionStillFailsTheBlock") {
   markup::Block b;
   b.behaviors.push_back(behavior("g0", markup::BehaviorType::Gesture, "BEAT"));
