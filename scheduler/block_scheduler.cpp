@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -45,6 +46,17 @@ struct ResolvedBinding {
   static constexpr int kAtStart = -1, kExternal = -2;
 };
 
+// Names (ids, sync keys) are short: compare them without a call to memcmp when they fit in
+// eight bytes, which most do.
+bool sameName(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  if (a.size() > 8) return a == b;
+  uint64_t x = 0, y = 0;
+  std::memcpy(&x, a.data(), a.size());
+  std::memcpy(&y, b.data(), b.size());
+  return x == y;
+}
+
 // "stroke:1" ... "stroke:999": head iterations (repetition is capped at 1000), built once so
 // that keys are views and no block allocates them.
 std::string_view iterationKey(int r) {
@@ -59,7 +71,7 @@ std::string_view iterationKey(int r) {
 // key is the sync point ref names ("stroke:2" for sync "stroke", iteration 2), without
 // building the name.
 bool sameKey(std::string_view key, const markup::SyncRef& ref) {
-  if (ref.iteration <= 0) return key == ref.sync;
+  if (ref.iteration <= 0) return sameName(key, ref.sync);
   const std::string_view sync = ref.sync;
   if (key.size() <= sync.size() + 1 || key.substr(0, sync.size()) != sync || key[sync.size()] != ':') return false;
   int n = 0;
@@ -126,7 +138,6 @@ std::string qualified(const markup::Block& block, const markup::Behavior& b) { r
 // of a face is its attack peak, of a gaze or posture the moment it is reached.
 void addDialectAliases(const markup::Block& block, const markup::Behavior& beh, std::vector<SyncTime>& syncs,
                        size_t first) {
-  if (block.dialect != "draft1" && block.dialect != "vienna") return;
   auto find = [&](std::string_view key) -> int {
     for (size_t i = first; i < syncs.size(); ++i)
       if (syncs[i].key == key) return static_cast<int>(i);
@@ -187,6 +198,12 @@ class BlockSolver {
   bool channelConflicts(const std::vector<double>& t);
   int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
   int findBehavior(std::string_view id) const {
+    if (x_.index.empty()) {  // a small block: no index, the first behaviour with the id
+      const auto& behs = b_.behaviors;
+      for (size_t i = 0; i < behs.size(); ++i)
+        if (sameName(behs[i].id, id)) return static_cast<int>(i);
+      return -1;
+    }
     auto it = std::lower_bound(x_.index.begin(), x_.index.end(), id,
                                [](const std::pair<std::string_view, int>& e, std::string_view k) { return e.first < k; });
     return it == x_.index.end() || it->first != id ? -1 : it->second;
@@ -197,7 +214,7 @@ class BlockSolver {
   int keyIndex(int beh, std::string_view key) const {
     auto k = keys(beh);
     for (size_t i = 0; i < k.size(); ++i)
-      if (k[i] == key) return static_cast<int>(i);
+      if (sameName(k[i], key)) return static_cast<int>(i);
     return -1;
   }
   int keyIndex(int beh, const markup::SyncRef& ref) const {
@@ -244,11 +261,15 @@ void BlockSolver::prepare() {
   x_.keys.clear();
   x_.segments.clear();
   x_.constraint_dropped.assign(b_.constraints.size(), 0);
-  // Behaviour ids (views into the IR, which outlives the solver) sorted for binary search; the
-  // first behaviour with an id wins, as in the reader.
+  // Behaviour ids (views into the IR, which outlives the solver) sorted for binary search when
+  // the block is large (findBehavior() scans a small one); the first behaviour with an id
+  // wins, as in the reader.
+  constexpr size_t kIndexFrom = 16;
   x_.index.clear();
-  for (size_t i = 0; i < behs.size(); ++i) x_.index.emplace_back(behs[i].id, static_cast<int>(i));
-  std::stable_sort(x_.index.begin(), x_.index.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+  if (behs.size() >= kIndexFrom) {
+    for (size_t i = 0; i < behs.size(); ++i) x_.index.emplace_back(behs[i].id, static_cast<int>(i));
+    std::sort(x_.index.begin(), x_.index.end());  // (id, index): ties keep document order
+  }
   auto segment = [&](double min_s, double default_s, double max_s, int tier) {
     x_.segments.push_back({min_s, default_s, max_s, tier, -1});
   };
@@ -824,6 +845,7 @@ bool BlockSolver::run(BlockPlan& out) {
     out.behaviors.clear();
     out.syncs.clear();
     out.syncs.reserve(x_.keys.size());
+    const bool aliases = b_.dialect == "draft1" || b_.dialect == "vienna";
     double end = 0.0;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped) continue;
@@ -836,7 +858,7 @@ bool BlockSolver::run(BlockPlan& out) {
         out.syncs.push_back({k_names[k], v});
         end = std::max(end, v);
       }
-      addDialectAliases(b_, b_.behaviors[i], out.syncs, pb.first_sync);
+      if (aliases) addDialectAliases(b_, b_.behaviors[i], out.syncs, pb.first_sync);
       pb.sync_count = static_cast<uint32_t>(out.syncs.size() - pb.first_sync);
       out.behaviors.push_back(pb);
     }
