@@ -845,6 +845,7 @@ bool BlockSolver::run(BlockPlan& out) {
     out.behaviors.clear();
     out.syncs.clear();
     out.syncs.reserve(x_.keys.size());
+    out.behaviors.reserve(state_.size());
     const bool aliases = b_.dialect == "draft1" || b_.dialect == "vienna";
     double end = 0.0;
     for (size_t i = 0; i < state_.size(); ++i) {
