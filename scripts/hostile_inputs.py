@@ -4,6 +4,9 @@
   big_chain.bml  one block, ~50 MB: 800,000 gestures, each starting 0.1 s after the previous ends
   big_flat.bml   one block, ~54 MB: 1,200,000 independent head nods
   big_text.bml   one block, ~52 MB: a single speech of 8 million words
+  conflicts.bml  one block: a speech of 3,000 markers and 9,000 behaviours in 3,000 timing
+                 conflicts of three kinds (stroke and relax on one marker; start and end on
+                 another behaviour's end and start; a before-constraint against a reference)
 
 Check them with:  /usr/bin/time -f "%e s %M KB" ./build/anima check /tmp/big_chain.bml
 """
@@ -32,6 +35,18 @@ def main():
     write(os.path.join(out, 'big_flat.bml'),
           [f'<bml xmlns="{NS}" id="flat">'] +
           [f'<head id="h{i}" lexeme="NOD" start="{i % 100}"/>' for i in range(1_200_000)] + ['</bml>'])
+    n = 1000
+    words = ' '.join(f'w{i} <sync id="t{i}"/>' for i in range(3 * n))
+    conflicts = [f'<bml xmlns="{NS}" id="c"><speech id="s1"><text>{words}</text></speech>']
+    for i in range(n):
+        conflicts.append(f'<gesture id="a{i}" lexeme="BEAT" stroke="s1:t{i}" relax="s1:t{i}"/>')
+        conflicts.append(f'<gesture id="b{i}" lexeme="BEAT" stroke="s1:t{n + i}"/>'
+                         f'<head id="h{i}" lexeme="NOD" start="b{i}:end" end="b{i}:start"/>')
+        conflicts.append(f'<gesture id="c{i}" lexeme="BEAT" stroke="s1:t{2 * n + i}"/>'
+                         f'<head id="k{i}" lexeme="NOD" start="c{i}:end"/>'
+                         f'<constraint id="x{i}"><before ref="c{i}:start"><sync ref="k{i}:end"/></before>'
+                         '</constraint>')
+    write(os.path.join(out, 'conflicts.bml'), conflicts + ['</bml>'])
     with open(os.path.join(out, 'big_text.bml'), 'w') as f:
         f.write(f'<bml xmlns="{NS}" id="t"><speech id="s1"><text>' + 'hello world, ' * 4_000_000 +
                 '</text></speech></bml>')
