@@ -240,6 +240,7 @@ class BlockSolver {
     return false;
   }
   bool required_dropped_ = false;
+  uint64_t work_ = 0;  // solver work of the failed attempts and local graphs so far
 
   std::shared_ptr<const markup::Block> block_;
   const markup::Block& b_;
@@ -670,7 +671,9 @@ bool BlockSolver::breakLocalConflicts() {
       if (resolved[k].target >= 0) localInclude(resolved[k].target, resolved[k].target_key, resolved[k].target_key);
     localMaterialize(b);
     localBindings(b);
-    if (x_.local.solve()) continue;
+    const bool fits = x_.local.solve();
+    work_ += x_.local.work();
+    if (fits) continue;
     if (!dropForCycle(x_.local.cycleOwners())) return any;  // a required conflict: the block fails
     any = true;
   }
@@ -701,7 +704,9 @@ bool BlockSolver::breakLocalConflicts() {
       out_term.offset = offset;
       return true;
     });
-    if (x_.local.solve()) continue;
+    const bool fits = x_.local.solve();
+    work_ += x_.local.work();
+    if (fits) continue;
     if (!dropForCycle(x_.local.cycleOwners())) return any;
     any = true;
   }
@@ -827,6 +832,7 @@ bool BlockSolver::run(BlockPlan& out) {
           if (seg.tier == kSpeechTier) speech.push_back(seg.soft_edge);
     const bool speech_on = !speech.empty() && g.solveWith(speech);
     if (!speech_on && !g.solve()) {
+      work_ += g.work();
       if (!self_checked) {
         self_checked = true;
         if (breakLocalConflicts()) continue;
@@ -840,7 +846,10 @@ bool BlockSolver::run(BlockPlan& out) {
     }
     addSoft(g, speech_on ? kSpeechTier + 1 : kSpeechTier);
     const std::vector<double>& t = g.times();
-    if (channelConflicts(t)) continue;
+    if (channelConflicts(t)) {
+      work_ += g.work();
+      continue;
+    }
     if (required_dropped_) return failRequired();
     out.behaviors.clear();
     out.syncs.clear();
@@ -864,7 +873,7 @@ bool BlockSolver::run(BlockPlan& out) {
       out.behaviors.push_back(pb);
     }
     out.planned_end_s = end;
-    out.solver_work = g.work();
+    out.solver_work = work_ + g.work();
     return true;
   }
   diag_.report(markup::Severity::Warning, BmlWarning::IMPOSSIBLE_TO_SCHEDULE, {}, ctx_.file, b_.pos,

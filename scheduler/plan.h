@@ -41,7 +41,9 @@ struct BlockPlan {
   bool revoked = false;  // REPLACE came before it started: it never starts
   std::vector<PlannedBehavior> behaviors;  // kept behaviours, document order
   std::vector<SyncTime> syncs;
-  uint64_t solver_work = 0;  // ConstraintGraph::work() of the final solve (a cost measure)
+  // ConstraintGraph::work() of every solve that built the plan (failed attempts and the small
+  // graphs that find local conflicts included): a deterministic cost measure.
+  uint64_t solver_work = 0;
 
   const markup::Behavior& ir(const PlannedBehavior& b) const { return block->behaviors[b.ir_index]; }
   // Block-relative time of beh:key, NaN when there is no such point.

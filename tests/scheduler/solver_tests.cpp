@@ -417,6 +417,30 @@ TEST_CASE("speechDefaultThatCannotFitIsDroppedAloneTheRestOfTheSpeechKeepsItsLen
   CHECK(s.at("s1", "end") - s.at("s1", "tm1") == doctest::Approx(starts.back() - starts[1]));
 }
 
+TEST_CASE("manyConflictsCostWorkLinearInTheirNumber") {
+  // Each conflict, broken one solve of the whole block at a time, costs a solve per conflict:
+  // work quadratic in their number. Broken together, twice as many cost about twice the work.
+  auto work = [](int pairs) {
+    markup::Block b;
+    for (int i = 0; i < pairs; ++i) {
+      const std::string n = std::to_string(i);
+      auto g = behavior("g" + n, markup::BehaviorType::Gesture, "BEAT");
+      bind(g, "start", blockAt(0.5 * i));
+      b.behaviors.push_back(g);
+      auto h = behavior("h" + n, markup::BehaviorType::Head, "NOD");
+      bind(h, "start", ref("g" + n, "end"));
+      bind(h, "end", ref("g" + n, "start"));
+      b.behaviors.push_back(h);
+    }
+    Solved s = solve(b);
+    REQUIRE(s.ok);
+    CHECK(s.plan.behaviors.size() == static_cast<size_t>(pairs));
+    return static_cast<double>(s.plan.solver_work);
+  };
+  const double small = work(200), large = work(400);
+  CHECK(large < 2.5 * small);
+}
+
 TEST_CASE("aRequiredSelfContradictionStillFailsTheBlock") {
   markup::Block b;
   b.behaviors.push_back(behavior("g0", markup::BehaviorType::Gesture, "BEAT"));
