@@ -1,70 +1,105 @@
 #include "markup/detail/xml.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace anima::markup::detail {
 namespace {
-
-// Offset of the first NUL byte or invalid UTF-8 sequence, or npos; *nul tells which. ASCII runs
-// are skipped eight bytes at a time.
-size_t firstBadByte(std::string_view s, bool* nul, bool* ascii) {
-  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-  size_t n = s.size(), i = 0;
-  *nul = false;
-  *ascii = true;
-  while (i < n) {
-    if (i + 8 <= n) {
-      uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      bool high = (w & 0x8080808080808080ull) != 0;
-      bool zero = ((w - 0x0101010101010101ull) & ~w & 0x8080808080808080ull) != 0;
-      if (!high && !zero) {
-        i += 8;
-        continue;
-      }
-    }
-    unsigned char c = p[i];
-    if (c == 0) {
-      *nul = true;
-      return i;
-    }
-    if (c < 0x80) { ++i; continue; }
-    *ascii = false;
-    size_t len;
-    uint32_t cp;
-    if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
-    else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
-    else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
-    else return i;
-    if (i + len > n) return i;
-    for (size_t k = 1; k < len; ++k) {
-      if ((p[i + k] & 0xC0) != 0x80) return i;
-      cp = (cp << 6) | (p[i + k] & 0x3F);
-    }
-    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
-        cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
-      return i;
-    i += len;
-  }
-  return std::string_view::npos;
-}
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 }  // namespace
 
-LineIndex::LineIndex(std::string_view text) : text_(text) {
+size_t LineIndex::scanBytes(size_t i, size_t stop, Scan& scan) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text_.data());
+  const size_t n = text_.size();
+  while (i < stop) {
+    unsigned char c = p[i];
+    if (c == 0) {
+      scan.nul = true;
+      break;
+    }
+    if (c < 0x80) {
+      scan.angle_brackets += c == '<';
+      if (c == '\n') starts_.push_back(i + 1);
+      ++i;
+      continue;
+    }
+    ascii_ = false;
+    size_t len;
+    uint32_t cp;
+    if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
+    else break;
+    if (i + len > n) break;
+    size_t k = 1;
+    for (; k < len && (p[i + k] & 0xC0) == 0x80; ++k) cp = (cp << 6) | (p[i + k] & 0x3F);
+    if (k < len || (len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+        cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+      break;
+    i += len;
+  }
+  if (i >= stop) return i;
+  scan.bad = i;
+  return std::string_view::npos;
+}
+
+LineIndex::Scan LineIndex::build(std::string_view text) {
+  text_ = text;
+  hint_ = 0;
+  starts_.clear();
   starts_.reserve(text.size() / 32 + 2);
   starts_.push_back(0);
-  for (const char* p = text.data(), *end = text.data() + text.size();
-       (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)))) != nullptr; ++p)
-    starts_.push_back(static_cast<size_t>(p - text.data()) + 1);
+  ascii_ = true;
+  Scan scan;
+  const size_t n = text.size();
+  size_t i = 0;
+#if defined(__SSE2__)
+  // Sixteen bytes at a time while they are ASCII without NUL (nearly every chunk of markup);
+  // a chunk with anything else goes byte by byte.
+  const char* p = text.data();
+  const __m128i zero = _mm_setzero_si128(), lt = _mm_set1_epi8('<'), nl = _mm_set1_epi8('\n');
+  // '<' are counted per byte lane (at most 255 chunks between flushes; no popcnt in baseline x86-64).
+  __m128i lanes = zero;
+  size_t angle_brackets = 0;
+  unsigned chunks = 0;
+  auto flush = [&] {
+    const __m128i sums = _mm_sad_epu8(lanes, zero);
+    angle_brackets += static_cast<size_t>(_mm_cvtsi128_si32(sums)) + static_cast<size_t>(_mm_extract_epi16(sums, 4));
+    lanes = zero;
+    chunks = 0;
+  };
+  while (i + 16 <= n) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
+    if (_mm_movemask_epi8(v) | _mm_movemask_epi8(_mm_cmpeq_epi8(v, zero))) {
+      i = scanBytes(i, i + 16, scan);
+      if (i == std::string_view::npos) break;
+      continue;
+    }
+    lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(v, lt));
+    if (++chunks == 255) flush();
+    for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))); lines != 0; lines &= lines - 1)
+      starts_.push_back(i + static_cast<size_t>(std::countr_zero(lines)) + 1);
+    i += 16;
+  }
+  flush();
+  scan.angle_brackets += angle_brackets;
+#endif
+  if (i < n) scanBytes(i, n, scan);  // the tail, unless a bad byte stopped the scan (i is npos)
+  if (scan.bad != std::string_view::npos) ascii_ = false;  // its column is counted in code points
+  return scan;
 }
 
 SourcePos LineIndex::at(size_t offset) const {
+  if (starts_.empty()) return {};
   offset = std::min(offset, text_.size());
   size_t h = hint_, count = starts_.size();
   if (starts_[h] <= offset) {
@@ -91,12 +126,10 @@ SourcePos LineIndex::at(size_t offset) const {
 bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostics& out) {
   file_ = file;
   text_ = bytes;
-  lines_.emplace(text_);
-  bool nul = false, ascii = false;
-  size_t bad = firstBadByte(text_, &nul, &ascii);
-  lines_->setAscii(ascii && bad == std::string_view::npos);
-  if (bad != std::string_view::npos) {
-    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(bad), nul ? "NUL byte in document" : "invalid UTF-8 sequence");
+  const LineIndex::Scan scan = lines_.build(text_);
+  indexed_ = true;
+  if (scan.bad != std::string_view::npos) {
+    out.error(BmlWarning::PARSING_FAILURE, file_, lines_.at(scan.bad), scan.nul ? "NUL byte in document" : "invalid UTF-8 sequence");
     return false;
   }
   buffer_.assign(bytes.data(), bytes.size());
@@ -114,7 +147,7 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
       size_t lt = text_.rfind("</", offset);
       if (lt != std::string_view::npos && offset - lt <= 2 + 256) offset = lt;
     }
-    out.error(BmlWarning::PARSING_FAILURE, file_, lines_->at(offset),
+    out.error(BmlWarning::PARSING_FAILURE, file_, lines_.at(offset),
               std::string("malformed XML: ") + result.description());
     return false;
   }
@@ -124,7 +157,7 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
   }
   // Depth check without recursion. A node deeper than kMaxDepth has more than kMaxDepth element
   // ancestors, each opened by its own '<': with no more '<' than that in the text, no walk.
-  if (std::count(text_.begin(), text_.end(), '<') <= kMaxDepth) return true;
+  if (scan.angle_brackets <= kMaxDepth) return true;
   int depth = 0;
   for (pugi::xml_node n = doc_.document_element(); n;) {
     if (n.first_child()) {
@@ -148,7 +181,7 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
 }
 
 SourcePos XmlSource::pos(pugi::xml_node node) const {
-  if (!node || !lines_) return {};
+  if (!node || !indexed_) return {};
   ptrdiff_t offset = node.offset_debug();
   if (offset < 0) return {};
   size_t o = static_cast<size_t>(offset);
@@ -156,15 +189,15 @@ SourcePos XmlSource::pos(pugi::xml_node node) const {
     // offset_debug points at the name; step back to the '<'.
     while (o > 0 && text_[o] != '<') --o;
   }
-  return lines_->at(o);
+  return lines_.at(o);
 }
 
 SourcePos XmlSource::pos(pugi::xml_node node, pugi::xml_attribute attr) const {
-  if (!node || !attr || !lines_) return pos(node);
+  if (!node || !attr || !indexed_) return pos(node);
   // Parsed in place: the attribute's name points into buffer_, at its offset in the source.
   const char* name = attr.name();
   if (name >= buffer_.data() && name < buffer_.data() + buffer_.size())
-    return lines_->at(static_cast<size_t>(name - buffer_.data()));
+    return lines_.at(static_cast<size_t>(name - buffer_.data()));
   return pos(node);
 }
 

@@ -23,15 +23,24 @@ inline constexpr int kMaxDepth = 256;
 // column in an all-ASCII text is a subtraction.
 class LineIndex {
  public:
-  explicit LineIndex(std::string_view text);
+  struct Scan {
+    size_t bad = std::string_view::npos;  // offset of the first NUL byte or invalid UTF-8 sequence
+    bool nul = false;                     // the byte at bad is a NUL
+    size_t angle_brackets = 0;            // '<' before bad (all of them when the text is valid)
+  };
+  // Indexes text in the same pass that validates it: the text is scanned once, stopping at the
+  // first bad byte (whose position can still be asked for).
+  Scan build(std::string_view text);
   SourcePos at(size_t offset) const;
-  // The text holds no byte >= 0x80: a column is then the byte distance from the line start.
-  void setAscii(bool ascii) { ascii_ = ascii; }
 
  private:
+  // Bytes [i, stop) one at a time (a UTF-8 sequence may run past stop). Returns the offset
+  // reached, or npos after setting scan.bad.
+  size_t scanBytes(size_t i, size_t stop, Scan& scan);
+
   std::string_view text_;
   std::vector<size_t> starts_;
-  bool ascii_ = false;
+  bool ascii_ = false;       // no byte >= 0x80: a column is the byte distance from the line start
   mutable size_t hint_ = 0;  // index into starts_ of the line last found
 };
 
@@ -52,14 +61,15 @@ class XmlSource {
   // Position of the first character of the attribute's name in the start tag; falls back to
   // the element when the attribute cannot be found.
   SourcePos pos(pugi::xml_node node, pugi::xml_attribute attr) const;
-  SourcePos posOfOffset(size_t offset) const { return lines_->at(offset); }
+  SourcePos posOfOffset(size_t offset) const { return lines_.at(offset); }
 
  private:
   std::string_view text_;  // the caller's bytes, untouched
   std::string buffer_;     // pugixml's in-place copy
   std::string file_;
   pugi::xml_document doc_;
-  std::optional<LineIndex> lines_;
+  LineIndex lines_;
+  bool indexed_ = false;
 };
 
 // Namespace URI bound to the element's prefix (or the default namespace), walking ancestors.

@@ -1,0 +1,107 @@
+// The document scan under every reader (markup/detail/xml.cpp): NUL and UTF-8 checks, the depth
+// limit and line:column positions, checked against their plain definitions wherever a bad byte
+// or a marker falls relative to the scan's 16-byte chunks.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "markup/reader.h"
+
+namespace {
+
+using anima::markup::Diagnostics;
+using anima::markup::ReadOptions;
+using anima::markup::SourcePos;
+
+// Line and column of a byte offset as DESIGN.md defines them: 1-based, columns in code points.
+SourcePos expectedPos(const std::string& text, size_t offset) {
+  SourcePos pos{1, 1};
+  for (size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      pos.line++;
+      pos.column = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+      pos.column++;
+    }
+  }
+  return pos;
+}
+
+Diagnostics read(const std::string& text) {
+  Diagnostics diags;
+  ReadOptions options;
+  options.file = "scan.bml";
+  anima::markup::readDocument(text, options, diags);
+  return diags;
+}
+
+const std::string kHead = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b\">\n";
+
+}  // namespace
+
+TEST_SUITE("markup") {
+
+TEST_CASE("aBadByteIsReportedAtItsOwnLineAndColumnWhereverItFallsInTheScan") {
+  // Prefixes of every length mod 16, with and without a non-ASCII character before the bad byte.
+  for (const std::string& bad : {std::string(1, '\0'), std::string("\xC3"), std::string("\xC0\xAF"),
+                                std::string("\xED\xA0\x80"), std::string("\xF4\x90\x80\x80"), std::string("\x80")}) {
+    for (const bool utf8_before : {false, true}) {
+      for (size_t pad = 0; pad < 40; ++pad) {
+        std::string text = kHead + "  <!-- " + (utf8_before ? "caf\xC3\xA9 " : "") + std::string(pad, 'x') +
+                           "\n" + std::string(pad % 7, ' ');
+        const size_t offset = text.size();
+        text += bad + " -->\n</bml>\n";
+        Diagnostics diags = read(text);
+        REQUIRE(diags.size() == 1);
+        CHECK(diags.items()[0].code == "PARSING_FAILURE");
+        CHECK(diags.items()[0].message == (bad[0] == '\0' ? "NUL byte in document" : "invalid UTF-8 sequence"));
+        CHECK(diags.items()[0].pos == expectedPos(text, offset));
+      }
+    }
+  }
+}
+
+TEST_CASE("aUtf8SequenceThatCrossesTheScansChunksIsAccepted") {
+  for (size_t pad = 0; pad < 20; ++pad) {
+    std::string text = kHead + std::string(pad, ' ') + "<!-- \xE2\x82\xAC\xF0\x9F\x98\x80 -->\n</bml>\n";
+    CHECK(read(text).size() == 0);
+  }
+}
+
+TEST_CASE("positionsOnLinesWithNonAsciiTextCountCodePoints") {
+  // The error points at the second behaviour's `<`, after UTF-8 on the same line; columns count
+  // code points, so the multi-byte characters count once each.
+  for (size_t pad = 0; pad < 20; ++pad) {
+    std::string text = kHead + std::string(pad, ' ') + "<!-- \xC3\xA9\xE2\x82\xAC --><head id=\"h\" lexeme=\"NOD\"/>";
+    const size_t offset = text.size();
+    text += "<head lexeme=\"NOD\"/>\n</bml>\n";
+    Diagnostics diags = read(text);
+    REQUIRE(diags.size() == 1);
+    CHECK(diags.items()[0].pos == expectedPos(text, offset));
+  }
+}
+
+TEST_CASE("theDepthLimitCountsNestingNotElements") {
+  // More than kMaxDepth (256) elements side by side: fine.
+  std::string flat = kHead;
+  for (int i = 0; i < 300; ++i) flat += "<head id=\"h" + std::to_string(i) + "\" lexeme=\"NOD\"/>\n";
+  flat += "</bml>\n";
+  CHECK(read(flat).size() == 0);
+
+  // 256 nested below the root: fine; one more is reported at the element that holds it.
+  auto nested = [](int depth) {
+    std::string text = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b\">";
+    for (int i = 0; i < depth; ++i) text += "\n<x:e xmlns:x=\"urn:x\">";
+    for (int i = 0; i < depth; ++i) text += "</x:e>";
+    return text + "</bml>\n";
+  };
+  Diagnostics ok = read(nested(255));
+  for (const auto& d : ok.items()) CHECK(d.message.find("nested deeper") == std::string::npos);
+  Diagnostics deep = read(nested(257));
+  REQUIRE(deep.size() == 1);
+  CHECK(deep.items()[0].message == "document nested deeper than 256 elements");
+  CHECK(deep.items()[0].pos.line == 257);
+  CHECK(deep.items()[0].pos.column == 1);
+}
+
+}  // TEST_SUITE
