@@ -84,7 +84,9 @@ std::string trimmed(std::string_view s) { return normaliseSpace(s); }
 
 // BML 1.0 gaze influence. NECK, the draft value the peer suites use, is read as HEAD without a
 // warning (bml/EXPECTATIONS.md §1, decision).
-std::string canonicalInfluence(std::string upper) { return upper == "NECK" ? std::string("HEAD") : upper; }
+void canonicaliseInfluence(std::string& upper) {
+  if (upper == "NECK") upper = "HEAD";
+}
 
 // Draft gaze modality -> BML 1.0 influence (bml-1.0.md §12; NECK then reads as HEAD).
 std::string modalityToInfluence(std::string upper) {
@@ -120,39 +122,44 @@ std::string draftFaceLexeme(pugi::xml_node el) {
   return {};
 }
 
-void setParam(Behavior& beh, std::string_view name, std::string text, std::optional<double> number) {
+// The parameter named name, added when the behaviour has none yet.
+Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
-    if (p.name == name) {
-      p.text = std::move(text);
-      p.numeric = number.has_value();
-      p.number = number.value_or(0.0);
-      return;
-    }
-  Param p;
-  p.name = std::string(name);
-  p.text = std::move(text);
+    if (p.name == name) return p;
+  Param& p = beh.params.emplace_back();
+  p.name.assign(name);
+  return p;
+}
+
+void setParam(Behavior& beh, std::string_view name, std::string_view text, std::optional<double> number) {
+  Param& p = paramSlot(beh, name);
+  p.text.assign(text);
   p.numeric = number.has_value();
   p.number = number.value_or(0.0);
-  beh.params.push_back(std::move(p));
 }
 
 // Reads one parameter value; false (diagnosed) when a number does not parse.
 // The attribute's position is computed only for a diagnostic.
 bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::xml_attribute attr, Behavior& beh) {
-  std::string text = trimmed(attr.value());
+  std::string scratch;
+  const std::string_view text = normalisedView(attr.value(), scratch);
   switch (spec.kind) {
-    case Kind::Text: setParam(beh, spec.name, std::move(text), std::nullopt); return true;
-    case Kind::Enum:
-      setParam(beh, spec.name, spec.name == "influence" ? canonicalInfluence(toUpper(text)) : toUpper(text),
-               std::nullopt);
+    case Kind::Text: setParam(beh, spec.name, text, std::nullopt); return true;
+    case Kind::Enum: {
+      Param& p = paramSlot(beh, spec.name);
+      assignUpper(p.text, text);
+      if (spec.name == "influence") canonicaliseInfluence(p.text);
+      p.numeric = false;
+      p.number = 0.0;
       return true;
+    }
     case Kind::Number:
       if (std::optional<double> v = parseNumber(text)) {
-        setParam(beh, spec.name, std::move(text), *v);
+        setParam(beh, spec.name, text, *v);
         return true;
       }
       ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
-                std::string(spec.name) + "=\"" + text + "\" is not a finite number; behaviour dropped", beh.id);
+                std::string(spec.name) + "=\"" + std::string(text) + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
       std::optional<long> v = parseInteger(text);
@@ -162,7 +169,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
         return true;
       }
       ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
-                std::string(spec.name) + "=\"" + text + "\" is not a valid integer; behaviour dropped", beh.id);
+                std::string(spec.name) + "=\"" + std::string(text) + "\" is not a valid integer; behaviour dropped", beh.id);
       return false;
     }
   }
@@ -176,8 +183,7 @@ const ParamSpec* findSpec(BehaviorType type, std::string_view name) {
 }
 
 // Element name (and, in old dialects, its type=) -> behaviour type.
-std::optional<BehaviorType> elementType(BmlContext& ctx, pugi::xml_node el) {
-  std::string_view local = localName(el.name());
+std::optional<BehaviorType> elementType(BmlContext& ctx, pugi::xml_node el, std::string_view local) {
   std::optional<BehaviorType> type = behaviorTypeFromName(local);
   if (!ctx.legacy()) return type;
   std::string draft_type = toUpper(trimmed(el.attribute("type").value()));
@@ -229,8 +235,18 @@ bool isSyncPointOf(BehaviorType type, std::string_view sync) {
 std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   static constexpr std::array<std::string_view, 8> kSync = {"start", "ready", "strokeStart", "stroke",
                                                             "strokeEnd", "relax", "end", "attackPeak"};
-  for (std::string_view s : kSync)
-    if (s == attribute) return s;
+  // By length first: most attributes are not sync points, and a length rules them out.
+  std::string_view match;
+  switch (attribute.size()) {
+    case 3: match = kSync[6]; break;
+    case 5: match = attribute[0] == 's' ? kSync[0] : attribute[2] == 'a' ? kSync[1] : kSync[5]; break;
+    case 6: match = kSync[3]; break;
+    case 9: match = kSync[4]; break;
+    case 10: match = kSync[7]; break;
+    case 11: match = kSync[2]; break;
+    default: break;
+  }
+  if (!match.empty() && match == attribute) return match;
   if (legacy) {
     if (attribute == "stroke_start") return "strokeStart";
     if (attribute == "stroke_end") return "strokeEnd";
@@ -271,9 +287,9 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
   return true;
 }
 
-bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
-                         const ElementAttributes& attrs) {
-  std::optional<BehaviorType> type = elementType(ctx, el);
+bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
+                         bool required, const ElementAttributes& attrs) {
+  std::optional<BehaviorType> type = elementType(ctx, el, local);
   if (!type) return false;
   // Built in place; popped again when it is dropped.
   std::vector<Behavior>& list = state.block.behaviors;
@@ -281,10 +297,12 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   beh.type = *type;
   beh.pos = ctx.src.pos(el);
   beh.required = required;
-  std::string_view local = localName(el.name());
 
   std::string_view raw_id = attrs.id.value();  // lives as long as the source
-  beh.id = trimmed(raw_id);
+  {
+    std::string scratch;
+    beh.id = normalisedView(raw_id, scratch);
+  }
   if (beh.id.empty()) {
     if (!ctx.legacy()) {
       ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
@@ -322,15 +340,18 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   bool ok = true;
   // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
-  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    std::string_view name = a.name();
-    if (name == "id" || name == "xmlns" || name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
-    const SourcePos apos = ctx.src.pos(el, a);
-    if (name.find(':') != std::string_view::npos) {
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+  for (const AttributeEntry& entry : attrs.all()) {
+    const pugi::xml_attribute a = entry.attr;
+    const std::string_view name = entry.name;
+    if (name == "id" || name == "xmlns") continue;
+    if (localName(name).size() != name.size()) {
+      if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.posOfName(name.data(), el),
                   "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
       continue;
     }
+    // Computed here for every attribute that is kept: a sync binding holds it.
+    const SourcePos apos = ctx.src.posOfName(name.data(), el);
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
       if (sync != name)
         ctx.rewrite(Rewrite::SnakeCaseSync, apos, std::string(name) + "= read as " + std::string(sync) + "=");
@@ -352,11 +373,11 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       continue;
     }
     if (name == "lexeme" && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+      std::string scratch;
+      assignUpper(beh.lexeme, normalisedView(a.value(), scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
-        beh.lexeme = toUpper(trimmed(a.value())) + "_" + draft_type;
+        beh.lexeme += "_" + draft_type;
         ctx.rewrite(Rewrite::TypeToLexeme, apos, "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
-      } else {
-        beh.lexeme = toUpper(trimmed(a.value()));
       }
       continue;
     }

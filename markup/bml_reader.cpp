@@ -133,15 +133,17 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
                     " elements; this one and the rest are dropped");
       return;
     }
-    std::string_view local = localName(child.name());
-    const ElementAttributes attrs = scanAttributes(child);
-    if (!ctx.isBmlElement(child, parent_ns, attrs.xmlns)) {
+    const std::string_view name = child.name();
+    const std::string_view local = localName(name);
+    ElementAttributes attrs;
+    scanAttributes(child, attrs);
+    if (!ctx.isBmlElement(child, name, parent_ns, attrs.xmlns)) {
       reportSkipped(ctx, state, child, false);
     } else if (local == "required") {
       readChildren(ctx, state, child, true);
     } else if (local == "constraint") {
       readConstraintElement(ctx, state, child, required);
-    } else if (!readBehaviorElement(ctx, state, child, required, attrs)) {
+    } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
     }
   }
@@ -208,23 +210,22 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
 
 bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
 
-bool BmlContext::isBmlElement(pugi::xml_node node, std::string_view parent_default_ns,
+bool BmlContext::isBmlElement(pugi::xml_node node, std::string_view name, std::string_view parent_default_ns,
                               pugi::xml_attribute own_xmlns) const {
-  std::string_view name = node.name();
-  if (name.find(':') != std::string_view::npos) return isBmlElement(node);
+  if (localName(name).size() != name.size()) return isBmlElement(node);
   return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns.value()) : parent_default_ns);
 }
 
-ElementAttributes scanAttributes(pugi::xml_node el) {
-  ElementAttributes out;
+void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const char* name = a.name();
-    switch (name[0]) {
+    const std::string_view name = a.name();
+    out.add(a, name);
+    switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && std::strcmp(name, "xmlns") == 0) out.xmlns = a;
+        if (!out.xmlns && name == "xmlns") out.xmlns = a;
         break;
       case 'i':
-        if (!out.id && name[1] == 'd' && name[2] == 0) out.id = a;
+        if (!out.id && name == "id") out.id = a;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax
@@ -235,7 +236,6 @@ ElementAttributes scanAttributes(pugi::xml_node el) {
       default: break;
     }
   }
-  return out;
 }
 
 bool BmlContext::isBmlNamespace(pugi::xml_node node, std::string_view ns) const {

@@ -1,5 +1,6 @@
 // Speech content (bml-1.0.md §5, §8, §12): <text> with <sync id> markers, the SSML description
 // level (<speak> with <mark name>), and the pre-1.0 forms (text=, raw text, <tm id time>, ref=).
+#include <algorithm>
 #include <climits>
 #include <cstring>
 #include <filesystem>
@@ -13,41 +14,56 @@ namespace {
 
 constexpr std::string_view kSsmlType = "application/ssml+xml";
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
 struct TextCollector {
-  std::string text;      // whitespace-normalised as it is collected (normaliseSpace of the whole)
+  // text[0, length) is the whitespace-normalised text so far (normaliseSpace of the whole);
+  // text is written in place and trimmed to length by finish().
+  std::string text;
+  size_t length = 0;
   bool pending = false;  // white space after content not yet written
   uint32_t words = 0;
   bool in_word = false;
   IdSet marker_ids;
 
-  // One pass over runs of white space and of other characters: words counted and white space
-  // collapsed as normaliseSpace does over the concatenation of the pieces.
+  void reserve(size_t bytes) {
+    if (text.size() < length + bytes) text.resize(length + bytes);
+  }
+  // One pass over the piece: words counted and white space collapsed as normaliseSpace does
+  // over the concatenation of the pieces.
   void add(std::string_view piece) {
-    size_t old = text.size();
-    text.resize(old + piece.size() + 1);
+    if (text.size() < length + piece.size() + 1) text.resize(std::max(2 * text.size(), length + piece.size() + 1));
+    // Locals, not members: stores through w could alias them otherwise.
     char* const begin = text.data();
-    char* w = begin + old;
+    char* w = begin + length;
+    bool space = pending, inside = in_word;
+    uint32_t count = words;
     const char* p = piece.data();
     const char* const end = p + piece.size();
+    auto isText = [](char c) { return static_cast<unsigned char>(c) > ' ' || !isXmlSpace(c); };
     while (p < end) {
-      if (isSpace(*p)) {
-        pending = w != begin;
-        in_word = false;
-        while (++p < end && isSpace(*p)) {}
+      if (!isText(*p)) {
+        space = w != begin;
+        inside = false;
+        ++p;
         continue;
       }
-      const char* run = p;
-      while (++p < end && !isSpace(*p)) {}
-      if (!in_word) ++words;
-      in_word = true;
-      if (pending) *w++ = ' ';
-      pending = false;
-      std::memcpy(w, run, static_cast<size_t>(p - run));
-      w += p - run;
+      if (!inside) {
+        // A word starts: space is only ever set together with inside = false.
+        ++count;
+        inside = true;
+        if (space) *w++ = ' ';
+        space = false;
+      }
+      do *w++ = *p++;
+      while (p < end && isText(*p));
     }
-    text.resize(static_cast<size_t>(w - begin));
+    length = static_cast<size_t>(w - begin);
+    pending = space;
+    in_word = inside;
+    words = count;
+  }
+  std::string finish() {
+    text.resize(length);
+    return std::move(text);
   }
 };
 
@@ -55,42 +71,52 @@ struct TextCollector {
 // Nested <description> elements are skipped; so are the container's own children when
 // skip_text_child is set (the pre-1.0 form, where a <text> child has been tried already).
 bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
+  tc.reserve(ctx.src.sourceSpan(container));
   pugi::xml_node n = container.first_child();
   while (n) {
     bool descend = false;
-    if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
+    const pugi::xml_node_type type = n.type();
+    if (type == pugi::node_pcdata || type == pugi::node_cdata) {
       tc.add(n.value());
-    } else if (n.type() == pugi::node_element) {
-      std::string_view local = localName(n.name());
-      pugi::xml_attribute id_attr;
-      if (local == "sync" || local == "tm") id_attr = n.attribute("id");
-      else if (local == "mark") id_attr = n.attribute("name");
+    } else if (type == pugi::node_element) {
+      const char* const qname = n.name();
+      const std::string_view local = localName(qname);
+      const bool is_mark = local == "mark";
       if (local == "tm")
-        ctx.rewrite(Rewrite::TmMarkers, ctx.src.pos(n), "<tm id> markers read as <sync id> (time= is seconds after the speech start)");
-      if (local == "mark" && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
-        ctx.rewrite(Rewrite::SsmlMark, ctx.src.pos(n), "<mark name> markers read as <sync id> (a leading \"speechId:\" is stripped)");
-      if (local == "sync" || local == "tm" || local == "mark") {
-        std::string_view raw = id_attr.value();  // lives as long as the source
-        std::string id = normaliseSpace(raw);
-        if (local == "mark") {
+        ctx.rewrite(Rewrite::TmMarkers, ctx.src.posOfElement(n, qname), "<tm id> markers read as <sync id> (time= is seconds after the speech start)");
+      if (is_mark && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
+        ctx.rewrite(Rewrite::SsmlMark, ctx.src.posOfElement(n, qname), "<mark name> markers read as <sync id> (a leading \"speechId:\" is stripped)");
+      if (local == "sync" || local == "tm" || is_mark) {
+        // The first id= (name= on <mark>) and the first time=, in one pass.
+        pugi::xml_attribute id_attr, time_attr;
+        const std::string_view id_name = is_mark ? "name" : "id";
+        for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
+          const std::string_view name = a.name();
+          if (!id_attr && name == id_name) id_attr = a;
+          else if (!time_attr && name == "time") time_attr = a;
+        }
+        const std::string_view raw = id_attr.value();  // lives as long as the source
+        std::string scratch;
+        std::string_view id = normalisedView(raw, scratch);
+        if (is_mark) {
           size_t colon = id.rfind(':');
-          if (colon != std::string::npos) id = id.substr(colon + 1);
+          if (colon != std::string_view::npos) id = id.substr(colon + 1);
         }
         if (id.empty()) {
-          ctx.note("MARKER_WITHOUT_ID", ctx.src.pos(n), "speech marker <" + std::string(local) + "> has no id; ignored", beh.id);
+          ctx.note("MARKER_WITHOUT_ID", ctx.src.posOfElement(n, qname), "speech marker <" + std::string(local) + "> has no id; ignored", beh.id);
         } else if (!(raw.ends_with(id) ? tc.marker_ids.insert(raw.substr(raw.size() - id.size()))
                                          : tc.marker_ids.insertCopy(id))) {
-          ctx.note("DUPLICATE_MARKER", ctx.src.pos(n), "speech marker \"" + id + "\" appears twice; the first one counts", beh.id);
+          ctx.note("DUPLICATE_MARKER", ctx.src.posOfElement(n, qname), "speech marker \"" + std::string(id) + "\" appears twice; the first one counts", beh.id);
         } else {
           SpeechMarker& m = beh.markers.emplace_back();
-          m.id = std::move(id);
+          m.id = id;
           m.word_index = tc.words;
-          m.pos = ctx.src.pos(n);
-          if (pugi::xml_attribute t = n.attribute("time")) {
-            std::optional<double> v = parseNumber(t.value());
+          m.pos = ctx.src.posOfElement(n, qname);
+          if (time_attr) {
+            std::optional<double> v = parseNumber(time_attr.value());
             if (!v || *v < 0 || *v > 1.0e6) {
-              ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(n, t),
-                        "marker time=\"" + normaliseSpace(t.value()) + "\" is not a time in seconds; behaviour dropped", beh.id);
+              ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(n, time_attr),
+                        "marker time=\"" + normaliseSpace(time_attr.value()) + "\" is not a time in seconds; behaviour dropped", beh.id);
               beh.markers.pop_back();
               return false;
             }
@@ -101,13 +127,21 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         descend = true;  // SSML prosody, Greta pitchaccent/boundary, MaryXML phrases: their text counts
       }
     }
-    if (descend && n.first_child()) {
-      n = n.first_child();
-      continue;
+    if (descend) {
+      if (pugi::xml_node child = n.first_child()) {
+        n = child;
+        continue;
+      }
     }
-    while (n && n != container && !n.next_sibling()) n = n.parent();
-    if (!n || n == container) break;
-    n = n.next_sibling();
+    // Next in document order below container: a sibling, else an ancestor's sibling.
+    for (;;) {
+      if (pugi::xml_node next = n.next_sibling()) {
+        n = next;
+        break;
+      }
+      n = n.parent();
+      if (!n || n == container) return true;
+    }
   }
   return true;
 }
@@ -174,7 +208,7 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
     ctx.error(BmlWarning::PARSING_FAILURE, beh.pos, "<speech> needs a <text> child; behaviour dropped", beh.id);
     return false;
   }
-  beh.text = std::move(tc.text);
+  beh.text = tc.finish();
   checkAudio(ctx, el, beh);
   return true;
 }

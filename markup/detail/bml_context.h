@@ -4,6 +4,7 @@
 
 #include <bitset>
 #include <forward_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -72,9 +73,10 @@ struct BmlContext {
   // Element whose namespace makes it a BML element in this document (core, or un-prefixed in an
   // old dialect, or the core-extensions namespace).
   bool isBmlElement(pugi::xml_node node) const;
-  // Same, for a child of an element whose default namespace is parent_default_ns, given its own
-  // first xmlns= attribute (null when it has none).
-  bool isBmlElement(pugi::xml_node node, std::string_view parent_default_ns, pugi::xml_attribute own_xmlns) const;
+  // Same, for a child (named name) of an element whose default namespace is parent_default_ns,
+  // given its own first xmlns= attribute (null when it has none).
+  bool isBmlElement(pugi::xml_node node, std::string_view name, std::string_view parent_default_ns,
+                    pugi::xml_attribute own_xmlns) const;
   // Same, for an element whose namespace is ns.
   bool isBmlNamespace(pugi::xml_node node, std::string_view ns) const;
 
@@ -89,13 +91,16 @@ struct BmlContext {
   void rewrite(Rewrite kind, SourcePos pos, std::string_view message);
 };
 
-// A set of ids without an allocation per id: views searched linearly while the set is small,
-// hashed once it grows (so a block of 50,000 behaviours stays linear). A view must outlive the
-// set: the document's own bytes (XmlSource keeps them) or a string given to insertCopy.
+// A set of ids without an allocation per id: views searched linearly while the set is small
+// (the first kInline in the set itself, no allocation at all), hashed once it grows (so a block
+// of 50,000 behaviours stays linear). A view must outlive the set: the document's own bytes
+// (XmlSource keeps them) or a string given to insertCopy.
 class IdSet {
  public:
   bool contains(std::string_view id) const {
     if (!hashed_.empty()) return hashed_.count(id) != 0;
+    for (size_t i = 0; i < inline_count_; ++i)
+      if (inline_[i] == id) return true;
     for (std::string_view v : views_)
       if (v == id) return true;
     return false;
@@ -115,18 +120,25 @@ class IdSet {
   }
 
  private:
+  static constexpr size_t kInline = 8;
   static constexpr size_t kLinear = 24;
   void add(std::string_view id) {
-    if (views_.empty()) views_.reserve(8);
+    if (inline_count_ < kInline) {
+      inline_[inline_count_++] = id;
+      return;
+    }
     views_.push_back(id);
     if (!hashed_.empty()) {
       hashed_.insert(id);
-    } else if (views_.size() > kLinear) {
-      hashed_.reserve(views_.size() * 2);
+    } else if (kInline + views_.size() > kLinear) {
+      hashed_.reserve((kInline + views_.size()) * 2);
+      hashed_.insert(inline_, inline_ + kInline);
       hashed_.insert(views_.begin(), views_.end());
     }
   }
-  std::vector<std::string_view> views_;
+  std::string_view inline_[kInline];
+  size_t inline_count_ = 0;
+  std::vector<std::string_view> views_;  // after the first kInline
   std::unordered_set<std::string_view> hashed_;
   std::forward_list<std::string> owned_;
 };
@@ -145,13 +157,37 @@ struct BlockState {
 };
 
 // What the walk over a block's children learns in one pass over an element's attributes, so
-// that nothing looks an attribute up by name (a linear scan each time) afterwards.
+// that nothing looks an attribute up by name (a linear scan each time) or measures a name again
+// afterwards.
+struct AttributeEntry {
+  pugi::xml_attribute attr;
+  std::string_view name;  // in the parsed buffer
+};
 struct ElementAttributes {
   pugi::xml_attribute xmlns;  // the first xmlns=, or null
   pugi::xml_attribute id;     // the first id=, or null
   size_t sync_like = 0;       // attributes that may be sync points (an upper bound, for reserve)
+
+  // Every attribute in document order.
+  std::span<const AttributeEntry> all() const {
+    return more_.empty() ? std::span<const AttributeEntry>(inline_, count_) : std::span<const AttributeEntry>(more_);
+  }
+  void add(pugi::xml_attribute attr, std::string_view name) {
+    if (count_ < kInline) {
+      inline_[count_++] = {attr, name};
+      return;
+    }
+    if (more_.empty()) more_.assign(inline_, inline_ + kInline);
+    more_.push_back({attr, name});
+  }
+
+ private:
+  static constexpr size_t kInline = 12;  // a behaviour rarely has more; the rest go to more_
+  AttributeEntry inline_[kInline];
+  size_t count_ = 0;
+  std::vector<AttributeEntry> more_;
 };
-ElementAttributes scanAttributes(pugi::xml_node el);
+void scanAttributes(pugi::xml_node el, ElementAttributes& out);
 
 // Sync point attribute names of BML 1.0 (and their draft spellings, mapped).
 std::string_view syncAttributeName(std::string_view attribute, bool legacy);
@@ -159,8 +195,9 @@ std::string_view syncAttributeName(std::string_view attribute, bool legacy);
 // bml_behaviors.cpp
 // Reads one behaviour element in a BML namespace. Returns false when the element is not a
 // behaviour this reader knows (the caller then reports BEHAVIOR_TYPE_NOT_SUPPORTED).
-bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
-                         const ElementAttributes& attrs);
+// local is the element's name without prefix.
+bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
+                         bool required, const ElementAttributes& attrs);
 // Reads a sync reference attribute value; reports and returns false when it is invalid.
 bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
                       SyncRef& out, std::string_view behavior_id);

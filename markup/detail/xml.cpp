@@ -182,28 +182,39 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
 
 SourcePos XmlSource::pos(pugi::xml_node node) const {
   if (!node || !indexed_) return {};
-  ptrdiff_t offset = node.offset_debug();
-  if (offset < 0) return {};
-  size_t o = static_cast<size_t>(offset);
+  size_t o;
+  const char* name = node.name();
+  if (node.type() == pugi::node_element && name >= buffer_.data() && name < buffer_.data() + buffer_.size()) {
+    // Parsed in place: the name lies at its offset in the source (offset_debug would say the same).
+    o = static_cast<size_t>(name - buffer_.data());
+  } else {
+    ptrdiff_t offset = node.offset_debug();
+    if (offset < 0) return {};
+    o = static_cast<size_t>(offset);
+  }
   if (node.type() == pugi::node_element) {
-    // offset_debug points at the name; step back to the '<'.
+    // The offset is the name's; step back to the '<'.
     while (o > 0 && text_[o] != '<') --o;
   }
   return lines_.at(o);
 }
 
-SourcePos XmlSource::pos(pugi::xml_node node, pugi::xml_attribute attr) const {
-  if (!node || !attr || !indexed_) return pos(node);
-  // Parsed in place: the attribute's name points into buffer_, at its offset in the source.
-  const char* name = attr.name();
-  if (name >= buffer_.data() && name < buffer_.data() + buffer_.size())
-    return lines_.at(static_cast<size_t>(name - buffer_.data()));
-  return pos(node);
+size_t XmlSource::sourceSpan(pugi::xml_node element) const {
+  const char* const begin = buffer_.data();
+  const char* const end = begin + buffer_.size();
+  const char* from = element.name();
+  if (from < begin || from >= end) return 0;
+  pugi::xml_node after;
+  for (pugi::xml_node n = element; n && !after; n = n.parent()) after = n.next_sibling();
+  if (!after) return static_cast<size_t>(end - from);
+  // Parsed in place, a node's name or value points into the buffer, past everything before it.
+  const char* to = after.type() == pugi::node_element ? after.name() : after.value();
+  return to > from && to <= end ? static_cast<size_t>(to - from) : 0;
 }
 
-std::string_view localName(std::string_view qualified) {
-  size_t colon = qualified.find(':');
-  return colon == std::string_view::npos ? qualified : qualified.substr(colon + 1);
+SourcePos XmlSource::pos(pugi::xml_node node, pugi::xml_attribute attr) const {
+  if (!node || !attr || !indexed_) return pos(node);
+  return posOfName(attr.name(), node);
 }
 
 std::string_view prefixOf(std::string_view qualified) {
@@ -229,6 +240,32 @@ std::optional<double> parseNumber(std::string_view text) {
   std::string_view s = text.substr(b, e - b);
   if (s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return std::nullopt;
+  // [-]digits[.digits] with at most 15 digits (nearly every number in markup): the digits are
+  // an exact integer below 2^53 and the power of ten is exact, so one division rounds
+  // correctly, as from_chars does (Clinger 1990).
+  {
+    size_t i = s.front() == '-' ? 1 : 0, digits = 0, fraction = 0;
+    uint64_t mantissa = 0;
+    bool dot = false, fast = i < s.size();
+    for (; fast && i < s.size(); ++i) {
+      const char c = s[i];
+      if (c >= '0' && c <= '9') {
+        mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
+        ++digits;
+        fraction += dot;
+      } else if (c == '.' && !dot && digits > 0) {
+        dot = true;
+      } else {
+        fast = false;
+      }
+    }
+    if (fast && digits <= 15 && (!dot || fraction > 0)) {
+      static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
+                                          1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+      double value = static_cast<double>(mantissa) / kPow10[fraction];
+      return s.front() == '-' ? -value : value;
+    }
+  }
   // Anything finite starts with a digit, '.' or '-' (from_chars reads "inf" and "nan" too, which
   // are rejected below anyway).
   if (!((s.front() >= '0' && s.front() <= '9') || s.front() == '.' || s.front() == '-')) return std::nullopt;
@@ -280,6 +317,12 @@ bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending
   }
   out.resize(static_cast<size_t>(w - begin));
   return pending;
+}
+
+void assignUpper(std::string& out, std::string_view text) {
+  out.assign(text);
+  for (char& c : out)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
 }
 
 std::string toUpper(std::string_view text) {

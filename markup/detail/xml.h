@@ -58,10 +58,30 @@ class XmlSource {
 
   // Position of the element's `<`.
   SourcePos pos(pugi::xml_node node) const;
+  // Position of a name pugixml parsed in place (an element's or attribute's), read from where
+  // it lies in the buffer; the element's position when the name is not in the buffer.
+  SourcePos posOfName(const char* name, pugi::xml_node element) const {
+    if (name >= buffer_.data() && name < buffer_.data() + buffer_.size())
+      return lines_.at(static_cast<size_t>(name - buffer_.data()));
+    return pos(element);
+  }
   // Position of the first character of the attribute's name in the start tag; falls back to
   // the element when the attribute cannot be found.
   SourcePos pos(pugi::xml_node node, pugi::xml_attribute attr) const;
+  // pos(element) given the element's name() already in hand.
+  SourcePos posOfElement(pugi::xml_node element, const char* name) const {
+    if (name > buffer_.data() && name < buffer_.data() + buffer_.size()) {
+      size_t o = static_cast<size_t>(name - buffer_.data());
+      while (o > 0 && text_[o] != '<') --o;
+      return lines_.at(o);
+    }
+    return pos(element);
+  }
   SourcePos posOfOffset(size_t offset) const { return lines_.at(offset); }
+  // Bytes of source from the element's name to the next node in document order (to the end
+  // of the buffer when none follows), or 0 when unknown: at least the length of any text
+  // inside the element, so enough to reserve for it.
+  size_t sourceSpan(pugi::xml_node element) const;
 
  private:
   std::string_view text_;  // the caller's bytes, untouched
@@ -76,8 +96,12 @@ class XmlSource {
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
 std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix);
-// Local name without prefix.
-std::string_view localName(std::string_view qualified);
+// Local name without prefix. Names are short: a loop beats memchr.
+inline std::string_view localName(std::string_view qualified) {
+  for (size_t i = 0; i < qualified.size(); ++i)
+    if (qualified[i] == ':') return qualified.substr(i + 1);
+  return qualified;
+}
 std::string_view prefixOf(std::string_view qualified);
 
 // Strict number parsing for user attributes (pugixml's as_double silently accepts garbage).
@@ -85,12 +109,34 @@ std::string_view prefixOf(std::string_view qualified);
 std::optional<double> parseNumber(std::string_view text);
 std::optional<long> parseInteger(std::string_view text);
 
+inline bool isXmlSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
 // Collapses runs of XML whitespace to single spaces and trims both ends.
 std::string normaliseSpace(std::string_view text);
 // Streaming form: appends text to out, collapsing whitespace as normaliseSpace would over the
 // concatenation of every piece appended so far. pending (the previous piece ended in white
 // space after content) is passed in and returned. A space still pending at the end is dropped.
 bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending);
+// The text normaliseSpace returns, without a copy when the text is already normal (ids,
+// lexemes, numbers, nearly every attribute value): a view of text, else of scratch.
+inline std::string_view normalisedView(std::string_view text, std::string& scratch) {
+  const size_t n = text.size();
+  if (n == 0) return text;
+  if (!isXmlSpace(text[0]) && !isXmlSpace(text[n - 1])) {
+    size_t i = 1;
+    for (; i + 1 < n; ++i) {
+      const char c = text[i];
+      if (static_cast<unsigned char>(c) > ' ') continue;
+      if (isXmlSpace(c) && (c != ' ' || isXmlSpace(text[i + 1]))) break;
+    }
+    if (i + 1 >= n) return text;
+  }
+  scratch.clear();
+  appendNormalisedSpace(scratch, text, false);
+  return scratch;
+}
 std::string toUpper(std::string_view text);
+// out = toUpper(text), reusing out's storage.
+void assignUpper(std::string& out, std::string_view text);
 
 }  // namespace anima::markup::detail
