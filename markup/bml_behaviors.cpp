@@ -125,7 +125,7 @@ std::string draftFaceLexeme(pugi::xml_node el) {
 // The parameter named name, added when the behaviour has none yet.
 Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
-    if (p.name == name) return p;
+    if (same(p.name, name)) return p;
   Param& p = beh.params.emplace_back();
   p.name.assign(name);
   return p;
@@ -148,7 +148,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
     case Kind::Enum: {
       Param& p = paramSlot(beh, spec.name);
       assignUpper(p.text, text);
-      if (spec.name == "influence") canonicaliseInfluence(p.text);
+      if (same(spec.name, "influence")) canonicaliseInfluence(p.text);
       p.numeric = false;
       p.number = 0.0;
       return true;
@@ -163,7 +163,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
       return false;
     case Kind::Integer: {
       std::optional<long> v = parseInteger(text);
-      bool ok = v && *v >= 0 && *v <= 1000000 && (spec.name != "repetition" || *v >= 1);
+      bool ok = v && *v >= 0 && *v <= 1000000 && (!same(spec.name, "repetition") || *v >= 1);
       if (ok) {
         setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
@@ -178,7 +178,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
 
 const ParamSpec* findSpec(BehaviorType type, std::string_view name) {
   for (const ParamSpec& s : paramSpecs(type))
-    if (s.name == name) return &s;
+    if (same(s.name, name)) return &s;
   return nullptr;
 }
 
@@ -226,7 +226,7 @@ void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
 
 bool isSyncPointOf(BehaviorType type, std::string_view sync) {
   for (std::string_view s : defaultSyncPoints(type))
-    if (s == sync) return true;
+    if (same(s, sync)) return true;
   return false;
 }
 
@@ -246,7 +246,7 @@ std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
     case 11: match = kSync[2]; break;
     default: break;
   }
-  if (!match.empty() && match == attribute) return match;
+  if (!match.empty() && same(match, attribute)) return match;
   if (legacy) {
     if (attribute == "stroke_start") return "strokeStart";
     if (attribute == "stroke_end") return "strokeEnd";
@@ -343,7 +343,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   for (const AttributeEntry& entry : attrs.all()) {
     const pugi::xml_attribute a = entry.attr;
     const std::string_view name = entry.name;
-    if (name == "id" || name == "xmlns") continue;
+    if (same(name, "id") || same(name, "xmlns")) continue;
     if (localName(name).size() != name.size()) {
       if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
       ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.posOfName(name.data(), el),
@@ -372,7 +372,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       continue;
     }
-    if (name == "lexeme" && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+    if (same(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
       std::string scratch;
       assignUpper(beh.lexeme, normalisedView(a.value(), scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
@@ -385,7 +385,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       ok = readParam(ctx, *spec, el, a, beh) && ok;
       continue;
     }
-    if (beh.type == BehaviorType::Speech && (name == "ref" || name == "text" || name == "type")) continue;
+    if (beh.type == BehaviorType::Speech && (same(name, "ref") || same(name, "text") || same(name, "type"))) continue;
     if (ctx.legacy()) {
       // Draft 1.0, Vienna, Greta and SmartBody spellings.
       std::string upper = toUpper(trimmed(a.value()));

@@ -16,7 +16,7 @@ namespace {
 
 bool readPoint(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr, SyncRef& out) {
   std::string error;
-  out.pos = ctx.src.pos(el, attr);
+  out.pos = ctx.src.posOfName(attr.name(), el);
   if (!parseSyncRef(attr.value(), out, error)) {
     ctx.error(BmlWarning::PARSING_FAILURE, out.pos,
               "invalid sync reference \"" + normaliseSpace(attr.value()) + "\": " + error + "; constraint dropped");
@@ -36,105 +36,61 @@ struct Resolver {
   const Block& block;
   const BlockState& state;
   // Behaviour ids (views of block.behaviors, which do not move while the resolver lives) with
-  // their index, sorted by id then index: the first behaviour of an id wins.
+  // their index, sorted by id then index: the first behaviour of an id wins. Built only for a
+  // block of more than kLinear behaviours; smaller ones are searched in order.
   std::vector<std::pair<std::string_view, size_t>> index;
 
   Resolver(const Block& b, const BlockState& s) : block(b), state(s) {
+    if (b.behaviors.size() <= kLinear) return;
     index.reserve(b.behaviors.size());
     for (size_t i = 0; i < b.behaviors.size(); ++i) index.emplace_back(b.behaviors[i].id, i);
-    if (index.size() > kLinear) std::sort(index.begin(), index.end());  // else searched in order
+    std::sort(index.begin(), index.end());
   }
   static constexpr size_t kLinear = 16;
+
+  // Index of the first behaviour with this id, or npos.
+  size_t find(std::string_view behavior) const {
+    if (index.empty()) {
+      for (size_t i = 0; i < block.behaviors.size(); ++i)
+        if (same(block.behaviors[i].id, behavior)) return i;
+      return std::string_view::npos;
+    }
+    auto it = std::lower_bound(index.begin(), index.end(), behavior,
+                               [](const std::pair<std::string_view, size_t>& e, std::string_view id) { return e.first < id; });
+    return it != index.end() && it->first == behavior ? it->second : std::string_view::npos;
+  }
 
   Resolution resolve(const SyncRef& ref, size_t& out_target) const {
     if (ref.isBlockStart()) return Resolution::External;
     if (!ref.block.empty() && ref.block != block.id) return Resolution::External;
-    std::string_view behavior = ref.behavior;
-    auto it = index.end();
-    if (index.size() <= kLinear) {
-      it = std::find_if(index.begin(), index.end(), [&](const auto& e) { return e.first == behavior; });
-    } else {
-      it = std::lower_bound(index.begin(), index.end(), behavior,
-                            [](const std::pair<std::string_view, size_t>& e, std::string_view id) { return e.first < id; });
-      if (it != index.end() && it->first != behavior) it = index.end();
-    }
-    if (it == index.end()) {
+    const size_t found = find(ref.behavior);
+    if (found == std::string_view::npos) {
       if (state.dropped.contains(ref.behavior) || state.skipped.contains(ref.behavior)) return Resolution::DroppedTarget;
       return Resolution::UnknownBehavior;
     }
-    out_target = it->second;
-    const Behavior& target = block.behaviors[it->second];
+    out_target = found;
+    const Behavior& target = block.behaviors[found];
     if (ref.iteration > 0) {
       bool has_stroke = false;
       for (std::string_view s : defaultSyncPoints(target.type)) has_stroke = has_stroke || s == "stroke";
       return has_stroke && ref.iteration < target.number("repetition", 1) ? Resolution::Ok : Resolution::UnknownSync;
     }
     for (std::string_view s : defaultSyncPoints(target.type))
-      if (s == ref.sync) return Resolution::Ok;
+      if (same(s, ref.sync)) return Resolution::Ok;
     for (const SpeechMarker& m : target.markers)
-      if (m.id == ref.sync) return Resolution::Ok;
+      if (same(m.id, ref.sync)) return Resolution::Ok;
     return Resolution::UnknownSync;
   }
 };
 
 std::string describe(const SyncRef& ref) { return "\"" + formatSyncRef(ref) + "\""; }
 
-}  // namespace
-
-void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required) {
-  std::string id = normaliseSpace(el.attribute("id").value());
-  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
-    if (c.type() != pugi::node_element) continue;
-    std::string_view local = localName(c.name());
-    Constraint con;
-    con.id = id;
-    con.required = required;
-    con.pos = ctx.src.pos(c);
-    if (local == "synchronize") con.kind = ConstraintKind::Synchronize;
-    else if (local == "before") con.kind = ConstraintKind::Before;
-    else if (local == "after") con.kind = ConstraintKind::After;
-    else {
-      ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, con.pos,
-                  "<" + std::string(c.name()) + "> in <constraint> is not supported; ignored");
-      continue;
-    }
-    bool ok = true;
-    if (pugi::xml_attribute ref = c.attribute("ref")) {
-      con.has_ref = true;
-      ok = readPoint(ctx, c, ref, con.ref);
-    } else if (con.kind != ConstraintKind::Synchronize) {
-      ctx.error(BmlWarning::PARSING_FAILURE, con.pos, "<" + std::string(local) + "> needs ref; constraint dropped");
-      ok = false;
-    }
-    for (pugi::xml_node s = c.first_child(); s && ok; s = s.next_sibling()) {
-      if (s.type() != pugi::node_element) continue;
-      if (localName(s.name()) != "sync") {
-        ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.pos(s),
-                    "<" + std::string(s.name()) + "> in <" + std::string(local) + "> is not supported; ignored");
-        continue;
-      }
-      pugi::xml_attribute ref = s.attribute("ref");
-      if (!ref) {
-        ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(s), "<sync> in a constraint needs ref; constraint dropped");
-        ok = false;
-        break;
-      }
-      SyncRef term;
-      ok = readPoint(ctx, s, ref, term);
-      if (ok) con.terms.push_back(std::move(term));
-    }
-    if (ok) state.block.constraints.push_back(std::move(con));
-    else if (required) state.required_failed = true;
-  }
-}
-
-bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
-  Block& block = state.block;
-  const Resolver resolver(block, state);
+// Drops every behaviour with a binding that does not resolve, then, along the dependency edges,
+// every behaviour tied to a dropped one, reporting each. drop[i] tells which.
+void dropUnresolved(BmlContext& ctx, const Block& block, const Resolver& resolver, std::vector<bool>& drop) {
   const size_t n = block.behaviors.size();
-  std::vector<bool> drop(n, false);
-  // Dependency edges in the order they are found; grouped by target (counting sort, stable)
-  // only when something is dropped.
+  drop.assign(n, false);
+  // Dependency edges in the order they are found, then grouped by target (counting sort, stable).
   struct Edge {
     size_t target;
     size_t dependent;
@@ -199,13 +155,97 @@ bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
       work.push_back(e.dependent);
     }
   }
+}
+
+}  // namespace
+
+void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required) {
+  std::string scratch;
+  const std::string_view id = normalisedView(el.attribute("id").value(), scratch);
+  std::vector<Constraint>& list = state.block.constraints;
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    const char* const qname = c.name();
+    std::string_view local = localName(qname);
+    ConstraintKind kind;
+    if (same(local, "synchronize")) kind = ConstraintKind::Synchronize;
+    else if (same(local, "before")) kind = ConstraintKind::Before;
+    else if (same(local, "after")) kind = ConstraintKind::After;
+    else {
+      ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.posOfElement(c, qname),
+                  "<" + std::string(qname) + "> in <constraint> is not supported; ignored");
+      continue;
+    }
+    // Built in place; popped again when it is dropped.
+    Constraint& con = list.emplace_back();
+    con.kind = kind;
+    con.id = id;
+    con.required = required;
+    con.pos = ctx.src.posOfElement(c, qname);
+    bool ok = true;
+    if (pugi::xml_attribute ref = c.attribute("ref")) {
+      con.has_ref = true;
+      ok = readPoint(ctx, c, ref, con.ref);
+    } else if (con.kind != ConstraintKind::Synchronize) {
+      ctx.error(BmlWarning::PARSING_FAILURE, con.pos, "<" + std::string(local) + "> needs ref; constraint dropped");
+      ok = false;
+    }
+    if (ok) {
+      size_t children = 0;
+      for (pugi::xml_node s = c.first_child(); s; s = s.next_sibling()) children += s.type() == pugi::node_element;
+      con.terms.reserve(children);
+    }
+    for (pugi::xml_node s = c.first_child(); s && ok; s = s.next_sibling()) {
+      if (s.type() != pugi::node_element) continue;
+      const char* const sname = s.name();
+      if (!same(localName(sname), "sync")) {
+        ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.posOfElement(s, sname),
+                    "<" + std::string(sname) + "> in <" + std::string(local) + "> is not supported; ignored");
+        continue;
+      }
+      pugi::xml_attribute ref = s.attribute("ref");
+      if (!ref) {
+        ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfElement(s, sname), "<sync> in a constraint needs ref; constraint dropped");
+        ok = false;
+        break;
+      }
+      ok = readPoint(ctx, s, ref, con.terms.emplace_back());
+      if (!ok) con.terms.pop_back();
+    }
+    if (!ok) {
+      list.pop_back();
+      if (required) state.required_failed = true;
+    }
+  }
+}
+
+bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
+  Block& block = state.block;
+  const Resolver resolver(block, state);
+  const size_t n = block.behaviors.size();
+  // Nearly always every binding resolves: then nothing is dropped, no dependency edge is ever
+  // followed, and only the constraints are left to check (with nothing dropped), which is
+  // what the general pass below would find too, at the cost of its bookkeeping.
+  bool all_resolve = true;
+  for (size_t i = 0; i < n && all_resolve; ++i)
+    for (const SyncBinding& binding : block.behaviors[i].syncs) {
+      size_t target = 0;
+      const Resolution r = resolver.resolve(binding.ref, target);
+      if (r != Resolution::Ok && r != Resolution::External) {
+        all_resolve = false;
+        break;
+      }
+    }
+  std::vector<bool> drop;  // empty: nothing dropped
+  if (!all_resolve) dropUnresolved(ctx, block, resolver, drop);
+  auto dropped = [&](size_t i) { return !drop.empty() && drop[i]; };
 
   // Constraints: an unresolvable point is an error; a point on a dropped behaviour is removed.
   auto pointUsable = [&](const SyncRef& ref, bool& out_error) {
     size_t target = 0;
     switch (resolver.resolve(ref, target)) {
       case Resolution::Ok:
-        if (!drop[target]) return true;
+        if (!dropped(target)) return true;
         break;
       case Resolution::External: return true;
       case Resolution::UnknownBehavior:
@@ -252,7 +292,7 @@ bool resolveBlockReferences(BmlContext& ctx, BlockState& state) {
 
   size_t live = 0;
   for (size_t i = 0; i < n; ++i) {
-    if (!drop[i]) {
+    if (!dropped(i)) {
       if (live != i) block.behaviors[live] = std::move(block.behaviors[i]);
       ++live;
     } else if (block.behaviors[i].required) {

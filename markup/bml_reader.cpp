@@ -139,9 +139,9 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
     scanAttributes(child, attrs);
     if (!ctx.isBmlElement(child, name, parent_ns, attrs.xmlns)) {
       reportSkipped(ctx, state, child, false);
-    } else if (local == "required") {
+    } else if (same(local, "required")) {
       readChildren(ctx, state, child, true);
-    } else if (local == "constraint") {
+    } else if (same(local, "constraint")) {
       readConstraintElement(ctx, state, child, required);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
@@ -239,7 +239,7 @@ void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
 }
 
 bool BmlContext::isBmlNamespace(pugi::xml_node node, std::string_view ns) const {
-  if (ns == kBmlNamespace || ns == kCoreExtensionsNamespace) return true;
+  if (same(ns, kBmlNamespace) || same(ns, kCoreExtensionsNamespace)) return true;
   if (!legacy()) return false;
   if (!prefixOf(node.name()).empty() && ns.empty()) return false;  // undeclared prefix (sbm:)
   return ns.empty() || ns == kMindmakersNamespace || ns == kMindmakersXsdNamespace;

@@ -6,6 +6,7 @@
 #include <pugixml.hpp>
 
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -96,6 +97,16 @@ class XmlSource {
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
 std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix);
+// a == b for the short names and ids the readers compare. std::string_view's == goes through a
+// three-way compare that calls memcmp; a byte loop over a few bytes is cheaper.
+inline bool same(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  if (a.size() > 16) return std::memcmp(a.data(), b.data(), a.size()) == 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+
 // Local name without prefix. Names are short: a loop beats memchr.
 inline std::string_view localName(std::string_view qualified) {
   for (size_t i = 0; i < qualified.size(); ++i)
