@@ -22,11 +22,11 @@ constexpr std::array<std::string_view, 4> kFace = {"start", "attackPeak", "relax
 std::string_view behaviorTypeName(BehaviorType type) { return kNames[static_cast<size_t>(type)]; }
 
 std::optional<BehaviorType> behaviorTypeFromName(std::string_view name) {
-  // Names that differ in length are never compared byte by byte.
+  // Only names of the same length and first letter are compared in full.
   for (size_t i = 0; i < kNames.size(); ++i) {
-    std::string_view candidate = kNames[i];
-    if (candidate.size() != name.size()) continue;
-    size_t k = 0;
+    const std::string_view candidate = kNames[i];
+    if (candidate.size() != name.size() || candidate[0] != name[0]) continue;
+    size_t k = 1;
     while (k < name.size() && candidate[k] == name[k]) ++k;
     if (k == name.size()) return static_cast<BehaviorType>(i);
   }

@@ -140,9 +140,9 @@ void setParam(Behavior& beh, std::string_view name, std::string_view text, std::
 
 // Reads one parameter value; false (diagnosed) when a number does not parse.
 // The attribute's position is computed only for a diagnostic.
-bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::xml_attribute attr, Behavior& beh) {
+bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const AttributeEntry& attr, Behavior& beh) {
   std::string scratch;
-  const std::string_view text = normalisedView(attr.value(), scratch);
+  const std::string_view text = normalisedView(attr.value, scratch);
   switch (spec.kind) {
     case Kind::Text: setParam(beh, spec.name, text, std::nullopt); return true;
     case Kind::Enum: {
@@ -158,7 +158,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
         setParam(beh, spec.name, text, *v);
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name.data(), el),
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
@@ -168,7 +168,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
         setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name.data(), el),
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a valid integer; behaviour dropped", beh.id);
       return false;
     }
@@ -176,8 +176,8 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::
   return false;
 }
 
-const ParamSpec* findSpec(BehaviorType type, std::string_view name) {
-  for (const ParamSpec& s : paramSpecs(type))
+const ParamSpec* findSpec(std::span<const ParamSpec> specs, std::string_view name) {
+  for (const ParamSpec& s : specs)
     if (same(s.name, name)) return &s;
   return nullptr;
 }
@@ -295,10 +295,10 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   std::vector<Behavior>& list = state.block.behaviors;
   Behavior& beh = list.emplace_back();
   beh.type = *type;
-  beh.pos = ctx.src.pos(el);
+  beh.pos = ctx.src.posOfElement(el, local.data());  // the '<' is found stepping back over any prefix
   beh.required = required;
 
-  std::string_view raw_id = attrs.id.value();  // lives as long as the source
+  std::string_view raw_id = attrs.id ? attrs.id : "";  // lives as long as the source
   {
     std::string scratch;
     beh.id = normalisedView(raw_id, scratch);
@@ -331,17 +331,18 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   }
   // The id as stored in the sets: a view of the document's bytes when it is the attribute as
   // written (the common case), else a copy.
-  const bool id_is_raw = beh.id == raw_id;
-  if (id_is_raw) state.ids.insert(raw_id);
-  else state.ids.insertCopy(beh.id);
-  if (std::span<const ParamSpec> specs = paramSpecs(beh.type); !specs.empty()) beh.params.reserve(specs.size());
+  const bool id_is_raw = same(beh.id, raw_id);
+  // Every branch above leaves an id that is not in the set yet.
+  if (id_is_raw) state.ids.insertNew(raw_id);
+  else state.ids.insertNewCopy(beh.id);
+  const std::span<const ParamSpec> specs = paramSpecs(beh.type);
+  if (!specs.empty()) beh.params.reserve(specs.size());
   if (attrs.sync_like > 0) beh.syncs.reserve(std::min<size_t>(attrs.sync_like, 8));
 
   bool ok = true;
   // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
   for (const AttributeEntry& entry : attrs.all()) {
-    const pugi::xml_attribute a = entry.attr;
     const std::string_view name = entry.name;
     if (same(name, "id") || same(name, "xmlns")) continue;
     if (localName(name).size() != name.size()) {
@@ -365,7 +366,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       SyncBinding& binding = beh.syncs.emplace_back();
       binding.sync = sync;
       binding.pos = apos;
-      if (!readSyncRefValue(ctx, a.value(), apos, beh.id, binding.ref, beh.id)) {
+      if (!readSyncRefValue(ctx, entry.value, apos, beh.id, binding.ref, beh.id)) {
         beh.syncs.pop_back();
         ok = false;
         continue;
@@ -374,21 +375,21 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     }
     if (same(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
       std::string scratch;
-      assignUpper(beh.lexeme, normalisedView(a.value(), scratch));
+      assignUpper(beh.lexeme, normalisedView(entry.value, scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
         beh.lexeme += "_" + draft_type;
         ctx.rewrite(Rewrite::TypeToLexeme, apos, "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
       }
       continue;
     }
-    if (const ParamSpec* spec = findSpec(beh.type, name)) {
-      ok = readParam(ctx, *spec, el, a, beh) && ok;
+    if (const ParamSpec* spec = findSpec(specs, name)) {
+      ok = readParam(ctx, *spec, el, entry, beh) && ok;
       continue;
     }
     if (beh.type == BehaviorType::Speech && (same(name, "ref") || same(name, "text") || same(name, "type"))) continue;
     if (ctx.legacy()) {
       // Draft 1.0, Vienna, Greta and SmartBody spellings.
-      std::string upper = toUpper(trimmed(a.value()));
+      std::string upper = toUpper(trimmed(entry.value));
       if (name == "type") {
         if (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Head) {
           if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && el.attribute("lexeme")) continue;
@@ -419,14 +420,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       if (name == "repeats" && beh.type == BehaviorType::Head) {
         ctx.rewrite(Rewrite::Repeats, apos, "repeats= read as repetition=");
-        ok = readParam(ctx, kHeadParams[0], el, a, beh) && ok;
+        ok = readParam(ctx, kHeadParams[0], el, entry, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) &&
           (name == "modality" || name == "offsetangle" || name == "offsetdirection")) {
         ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
         if (name == "modality") setParam(beh, "influence", modalityToInfluence(upper), std::nullopt);
-        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], el, a, beh) && ok;
+        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], el, entry, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && name == "stance") {
@@ -474,7 +475,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     list.pop_back();
     return true;
   }
-  for (const ParamSpec& spec : paramSpecs(beh.type))
+  for (const ParamSpec& spec : specs)
     if (!spec.fallback.empty() && !beh.param(spec.name))
       setParam(beh, spec.name, std::string(spec.fallback), spec.fallback_number);
   return true;

@@ -211,21 +211,22 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
 bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
 
 bool BmlContext::isBmlElement(pugi::xml_node node, std::string_view name, std::string_view parent_default_ns,
-                              pugi::xml_attribute own_xmlns) const {
+                              const char* own_xmlns) const {
   if (localName(name).size() != name.size()) return isBmlElement(node);
-  return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns.value()) : parent_default_ns);
+  return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns) : parent_default_ns);
 }
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = a.name();
-    out.add(a, name);
+    const AttributeEntry entry{a.name(), a.value()};
+    out.add(entry);
+    const std::string_view name = entry.name;
     switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && name == "xmlns") out.xmlns = a;
+        if (!out.xmlns && same(name, "xmlns")) out.xmlns = entry.value;
         break;
       case 'i':
-        if (!out.id && name == "id") out.id = a;
+        if (!out.id && same(name, "id")) out.id = entry.value;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax

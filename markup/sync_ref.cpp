@@ -2,6 +2,7 @@
 // right: offset first, then the ':'-separated parts.
 #include "markup/sync_ref.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -44,9 +45,14 @@ std::string formatNumber(double v) {
   return buf;
 }
 
-bool isIdChar(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-}
+constexpr std::array<bool, 256> kIdChars = [] {
+  std::array<bool, 256> table{};
+  for (int c = 0; c < 256; ++c)
+    table[static_cast<size_t>(c)] = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  return table;
+}();
+
+bool isIdChar(char c) { return kIdChars[static_cast<unsigned char>(c)]; }
 
 // The common form `beh:sync[+|-number]` (ids of letters, digits and '_', nothing else), read in
 // one pass. Returns false, leaving out alone, for anything else, and for an offset out of range

@@ -74,9 +74,9 @@ struct BmlContext {
   // old dialect, or the core-extensions namespace).
   bool isBmlElement(pugi::xml_node node) const;
   // Same, for a child (named name) of an element whose default namespace is parent_default_ns,
-  // given its own first xmlns= attribute (null when it has none).
+  // given the value of its own first xmlns= attribute (null when it has none).
   bool isBmlElement(pugi::xml_node node, std::string_view name, std::string_view parent_default_ns,
-                    pugi::xml_attribute own_xmlns) const;
+                    const char* own_xmlns) const;
   // Same, for an element whose namespace is ns.
   bool isBmlNamespace(pugi::xml_node node, std::string_view ns) const;
 
@@ -114,9 +114,14 @@ class IdSet {
   // Stores a copy of the id.
   bool insertCopy(std::string_view id) {
     if (contains(id)) return false;
+    insertNewCopy(id);
+    return true;
+  }
+  // The same for an id the caller has just found absent (no second search).
+  void insertNew(std::string_view id) { add(id); }
+  void insertNewCopy(std::string_view id) {
     owned_.emplace_front(id);
     add(owned_.front());
-    return true;
   }
 
  private:
@@ -160,25 +165,25 @@ struct BlockState {
 // that nothing looks an attribute up by name (a linear scan each time) or measures a name again
 // afterwards.
 struct AttributeEntry {
-  pugi::xml_attribute attr;
   std::string_view name;  // in the parsed buffer
+  const char* value;      // NUL-terminated, in the parsed buffer
 };
 struct ElementAttributes {
-  pugi::xml_attribute xmlns;  // the first xmlns=, or null
-  pugi::xml_attribute id;     // the first id=, or null
-  size_t sync_like = 0;       // attributes that may be sync points (an upper bound, for reserve)
+  const char* xmlns = nullptr;  // value of the first xmlns=, or null when there is none
+  const char* id = nullptr;     // value of the first id=, or null when there is none
+  size_t sync_like = 0;         // attributes that may be sync points (an upper bound, for reserve)
 
   // Every attribute in document order.
   std::span<const AttributeEntry> all() const {
     return more_.empty() ? std::span<const AttributeEntry>(inline_, count_) : std::span<const AttributeEntry>(more_);
   }
-  void add(pugi::xml_attribute attr, std::string_view name) {
+  void add(const AttributeEntry& entry) {
     if (count_ < kInline) {
-      inline_[count_++] = {attr, name};
+      inline_[count_++] = entry;
       return;
     }
     if (more_.empty()) more_.assign(inline_, inline_ + kInline);
-    more_.push_back({attr, name});
+    more_.push_back(entry);
   }
 
  private:

@@ -98,7 +98,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   return scan;
 }
 
-SourcePos LineIndex::at(size_t offset) const {
+SourcePos LineIndex::search(size_t offset) const {
   if (starts_.empty()) return {};
   offset = std::min(offset, text_.size());
   size_t h = hint_, count = starts_.size();

@@ -32,12 +32,21 @@ class LineIndex {
   // Indexes text in the same pass that validates it: the text is scanned once, stopping at the
   // first bad byte (whose position can still be asked for).
   Scan build(std::string_view text);
-  SourcePos at(size_t offset) const;
+  SourcePos at(size_t offset) const {
+    // Most positions are asked for on the line of the one before (an element's attributes):
+    // answered here without a search.
+    const size_t h = hint_;
+    if (ascii_ && h < starts_.size() && starts_[h] <= offset &&
+        (h + 1 == starts_.size() ? offset <= text_.size() : offset < starts_[h + 1]))
+      return {static_cast<uint32_t>(h + 1), static_cast<uint32_t>(offset - starts_[h] + 1)};
+    return search(offset);
+  }
 
  private:
   // Bytes [i, stop) one at a time (a UTF-8 sequence may run past stop). Returns the offset
   // reached, or npos after setting scan.bad.
   size_t scanBytes(size_t i, size_t stop, Scan& scan);
+  SourcePos search(size_t offset) const;
 
   std::string_view text_;
   std::vector<size_t> starts_;
