@@ -148,7 +148,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
     case Kind::Enum: {
       Param& p = paramSlot(beh, spec.name);
       assignUpper(p.text, text);
-      if (same(spec.name, "influence")) canonicaliseInfluence(p.text);
+      if (is(spec.name, "influence")) canonicaliseInfluence(p.text);
       p.numeric = false;
       p.number = 0.0;
       return true;
@@ -163,7 +163,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
       return false;
     case Kind::Integer: {
       std::optional<long> v = parseInteger(text);
-      bool ok = v && *v >= 0 && *v <= 1000000 && (!same(spec.name, "repetition") || *v >= 1);
+      bool ok = v && *v >= 0 && *v <= 1000000 && (!is(spec.name, "repetition") || *v >= 1);
       if (ok) {
         setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
@@ -236,17 +236,19 @@ std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   static constexpr std::array<std::string_view, 8> kSync = {"start", "ready", "strokeStart", "stroke",
                                                             "strokeEnd", "relax", "end", "attackPeak"};
   // By length first: most attributes are not sync points, and a length rules them out.
-  std::string_view match;
   switch (attribute.size()) {
-    case 3: match = kSync[6]; break;
-    case 5: match = attribute[0] == 's' ? kSync[0] : attribute[2] == 'a' ? kSync[1] : kSync[5]; break;
-    case 6: match = kSync[3]; break;
-    case 9: match = kSync[4]; break;
-    case 10: match = kSync[7]; break;
-    case 11: match = kSync[2]; break;
+    case 3: if (is(attribute, "end")) return kSync[6]; break;
+    case 5:
+      if (is(attribute, "start")) return kSync[0];
+      if (is(attribute, "ready")) return kSync[1];
+      if (is(attribute, "relax")) return kSync[5];
+      break;
+    case 6: if (is(attribute, "stroke")) return kSync[3]; break;
+    case 9: if (is(attribute, "strokeEnd")) return kSync[4]; break;
+    case 10: if (is(attribute, "attackPeak")) return kSync[7]; break;
+    case 11: if (is(attribute, "strokeStart")) return kSync[2]; break;
     default: break;
   }
-  if (!match.empty() && same(match, attribute)) return match;
   if (legacy) {
     if (attribute == "stroke_start") return "strokeStart";
     if (attribute == "stroke_end") return "strokeEnd";
@@ -344,8 +346,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
   for (const AttributeEntry& entry : attrs.all()) {
     const std::string_view name = entry.name;
-    if (same(name, "id") || same(name, "xmlns")) continue;
-    if (localName(name).size() != name.size()) {
+    if (is(name, "id") || is(name, "xmlns")) continue;
+    if (entry.prefixed) {
       if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
       ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.posOfName(name.data(), el),
                   "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
@@ -373,7 +375,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       continue;
     }
-    if (same(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+    if (is(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
       std::string scratch;
       assignUpper(beh.lexeme, normalisedView(entry.value, scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
@@ -386,7 +388,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       ok = readParam(ctx, *spec, el, entry, beh) && ok;
       continue;
     }
-    if (beh.type == BehaviorType::Speech && (same(name, "ref") || same(name, "text") || same(name, "type"))) continue;
+    if (beh.type == BehaviorType::Speech && (is(name, "ref") || is(name, "text") || is(name, "type"))) continue;
     if (ctx.legacy()) {
       // Draft 1.0, Vienna, Greta and SmartBody spellings.
       std::string upper = toUpper(trimmed(entry.value));

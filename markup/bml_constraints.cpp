@@ -168,9 +168,9 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
     const char* const qname = c.name();
     std::string_view local = localName(qname);
     ConstraintKind kind;
-    if (same(local, "synchronize")) kind = ConstraintKind::Synchronize;
-    else if (same(local, "before")) kind = ConstraintKind::Before;
-    else if (same(local, "after")) kind = ConstraintKind::After;
+    if (is(local, "synchronize")) kind = ConstraintKind::Synchronize;
+    else if (is(local, "before")) kind = ConstraintKind::Before;
+    else if (is(local, "after")) kind = ConstraintKind::After;
     else {
       ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.posOfElement(c, qname),
                   "<" + std::string(qname) + "> in <constraint> is not supported; ignored");

@@ -133,15 +133,15 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
                     " elements; this one and the rest are dropped");
       return;
     }
-    const std::string_view name = child.name();
-    const std::string_view local = localName(name);
+    const SplitName name = splitName(child.name());
+    const std::string_view local = name.local;
     ElementAttributes attrs;
     scanAttributes(child, attrs);
-    if (!ctx.isBmlElement(child, name, parent_ns, attrs.xmlns)) {
+    if (!ctx.isBmlElement(child, local.size() != name.qualified.size(), parent_ns, attrs.xmlns)) {
       reportSkipped(ctx, state, child, false);
-    } else if (same(local, "required")) {
+    } else if (is(local, "required")) {
       readChildren(ctx, state, child, true);
-    } else if (same(local, "constraint")) {
+    } else if (is(local, "constraint")) {
       readConstraintElement(ctx, state, child, required);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
@@ -210,23 +210,24 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
 
 bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
 
-bool BmlContext::isBmlElement(pugi::xml_node node, std::string_view name, std::string_view parent_default_ns,
+bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_view parent_default_ns,
                               const char* own_xmlns) const {
-  if (localName(name).size() != name.size()) return isBmlElement(node);
+  if (prefixed) return isBmlElement(node);
   return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns) : parent_default_ns);
 }
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const AttributeEntry entry{a.name(), a.value()};
+    const SplitName split = splitName(a.name());
+    const AttributeEntry entry{split.qualified, a.value(), split.local.size() != split.qualified.size()};
     out.add(entry);
     const std::string_view name = entry.name;
     switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && same(name, "xmlns")) out.xmlns = entry.value;
+        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value;
         break;
       case 'i':
-        if (!out.id && same(name, "id")) out.id = entry.value;
+        if (!out.id && is(name, "id")) out.id = entry.value;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax

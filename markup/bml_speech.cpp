@@ -81,19 +81,19 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
     } else if (type == pugi::node_element) {
       const char* const qname = n.name();
       const std::string_view local = localName(qname);
-      const bool is_mark = same(local, "mark"), is_tm = same(local, "tm");
+      const bool is_mark = is(local, "mark"), is_tm = is(local, "tm");
       if (is_tm)
         ctx.rewrite(Rewrite::TmMarkers, ctx.src.posOfElement(n, qname), "<tm id> markers read as <sync id> (time= is seconds after the speech start)");
       if (is_mark && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
         ctx.rewrite(Rewrite::SsmlMark, ctx.src.posOfElement(n, qname), "<mark name> markers read as <sync id> (a leading \"speechId:\" is stripped)");
-      if (same(local, "sync") || is_tm || is_mark) {
+      if (is(local, "sync") || is_tm || is_mark) {
         // The first id= (name= on <mark>) and the first time=, in one pass.
         pugi::xml_attribute id_attr, time_attr;
         const std::string_view id_name = is_mark ? "name" : "id";
         for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
           const std::string_view name = a.name();
           if (!id_attr && same(name, id_name)) id_attr = a;
-          else if (!time_attr && same(name, "time")) time_attr = a;
+          else if (!time_attr && is(name, "time")) time_attr = a;
         }
         const std::string_view raw = id_attr.value();  // lives as long as the source
         std::string scratch;
@@ -123,7 +123,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
             m.time_s = *v;
           }
         }
-      } else if (!same(local, "description")) {
+      } else if (!is(local, "description")) {
         descend = true;  // SSML prosody, Greta pitchaccent/boundary, MaryXML phrases: their text counts
       }
     }

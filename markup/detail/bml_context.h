@@ -73,9 +73,9 @@ struct BmlContext {
   // Element whose namespace makes it a BML element in this document (core, or un-prefixed in an
   // old dialect, or the core-extensions namespace).
   bool isBmlElement(pugi::xml_node node) const;
-  // Same, for a child (named name) of an element whose default namespace is parent_default_ns,
-  // given the value of its own first xmlns= attribute (null when it has none).
-  bool isBmlElement(pugi::xml_node node, std::string_view name, std::string_view parent_default_ns,
+  // Same, for a child (its name prefixed or not) of an element whose default namespace is
+  // parent_default_ns, given the value of its own first xmlns= attribute (null when it has none).
+  bool isBmlElement(pugi::xml_node node, bool prefixed, std::string_view parent_default_ns,
                     const char* own_xmlns) const;
   // Same, for an element whose namespace is ns.
   bool isBmlNamespace(pugi::xml_node node, std::string_view ns) const;
@@ -167,6 +167,7 @@ struct BlockState {
 struct AttributeEntry {
   std::string_view name;  // in the parsed buffer
   const char* value;      // NUL-terminated, in the parsed buffer
+  bool prefixed;          // the name has a "prefix:"
 };
 struct ElementAttributes {
   const char* xmlns = nullptr;  // value of the first xmlns=, or null when there is none

@@ -116,12 +116,31 @@ inline bool same(std::string_view a, std::string_view b) {
   return true;
 }
 
+// text == literal, as a compare of a known number of bytes (which the compiler inlines).
+template <size_t N>
+inline bool is(std::string_view text, const char (&literal)[N]) {
+  return text.size() == N - 1 && std::memcmp(text.data(), literal, N - 1) == 0;
+}
+
+// A name and its part after the prefix, measured in one pass (no strlen, no second scan).
+struct SplitName {
+  std::string_view qualified;
+  std::string_view local;  // qualified without "prefix:"
+};
+inline SplitName splitName(const char* name) {
+  size_t n = 0, local = 0;
+  for (; name[n] != 0; ++n)
+    if (name[n] == ':' && local == 0) local = n + 1;
+  return {std::string_view(name, n), std::string_view(name + local, n - local)};
+}
+
 // Local name without prefix. Names are short: a loop beats memchr.
 inline std::string_view localName(std::string_view qualified) {
   for (size_t i = 0; i < qualified.size(); ++i)
     if (qualified[i] == ':') return qualified.substr(i + 1);
   return qualified;
 }
+inline std::string_view localName(const char* qualified) { return splitName(qualified).local; }
 std::string_view prefixOf(std::string_view qualified);
 
 // Strict number parsing for user attributes (pugixml's as_double silently accepts garbage).
