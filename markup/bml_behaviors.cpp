@@ -347,14 +347,10 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   for (const AttributeEntry& entry : attrs.all()) {
     const std::string_view name = entry.name;
     if (is(name, "id") || is(name, "xmlns")) continue;
-    if (entry.prefixed) {
-      if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.posOfName(name.data(), el),
-                  "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
-      continue;
-    }
-    // Computed here for every attribute that is kept: a sync binding holds it.
+    // Computed here for every attribute: a sync binding holds it.
     const SourcePos apos = ctx.src.posOfName(name.data(), el);
+    // Prefixed names (custom attributes) are recognised after the names below, none of which
+    // has a prefix, so that the common case scans no name for ':'.
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
       if (sync != name)
         ctx.rewrite(Rewrite::SnakeCaseSync, apos, std::string(name) + "= read as " + std::string(sync) + "=");
@@ -389,6 +385,12 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       continue;
     }
     if (beh.type == BehaviorType::Speech && (is(name, "ref") || is(name, "text") || is(name, "type"))) continue;
+    if (localName(name).size() != name.size()) {
+      if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+                  "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
+      continue;
+    }
     if (ctx.legacy()) {
       // Draft 1.0, Vienna, Greta and SmartBody spellings.
       std::string upper = toUpper(trimmed(entry.value));

@@ -218,8 +218,7 @@ bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_vi
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const SplitName split = splitName(a.name());
-    const AttributeEntry entry{split.qualified, a.value(), split.local.size() != split.qualified.size()};
+    const AttributeEntry entry{a.name(), a.value()};
     out.add(entry);
     const std::string_view name = entry.name;
     switch (name.empty() ? 0 : name[0]) {

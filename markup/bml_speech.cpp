@@ -108,6 +108,8 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
                                          : tc.marker_ids.insertCopy(id))) {
           ctx.note("DUPLICATE_MARKER", ctx.src.posOfElement(n, qname), "speech marker \"" + std::string(id) + "\" appears twice; the first one counts", beh.id);
         } else {
+          // A speech with markers usually has several: start with room for a few, not one.
+          if (beh.markers.empty()) beh.markers.reserve(4);
           SpeechMarker& m = beh.markers.emplace_back();
           m.id = id;
           m.word_index = tc.words;

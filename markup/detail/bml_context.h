@@ -167,7 +167,6 @@ struct BlockState {
 struct AttributeEntry {
   std::string_view name;  // in the parsed buffer
   const char* value;      // NUL-terminated, in the parsed buffer
-  bool prefixed;          // the name has a "prefix:"
 };
 struct ElementAttributes {
   const char* xmlns = nullptr;  // value of the first xmlns=, or null when there is none
