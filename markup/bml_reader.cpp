@@ -123,6 +123,8 @@ constexpr size_t kMaxBlockElements = 50000;
 void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
   // The default namespace in scope for the children, looked up once rather than per child.
   const std::string_view parent_ns = namespaceOfPrefix(parent, {});
+  // Whether an unprefixed child without its own xmlns= (nearly every child) is a BML element.
+  int plain_child_is_bml = -1;  // unknown until the first such child
   for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
     if (state.capped) return;
@@ -137,7 +139,15 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
     const std::string_view local = name.local;
     ElementAttributes attrs;
     scanAttributes(child, attrs);
-    if (!ctx.isBmlElement(child, local.size() != name.qualified.size(), parent_ns, attrs.xmlns)) {
+    const bool prefixed = local.size() != name.qualified.size();
+    bool bml;
+    if (!prefixed && !attrs.xmlns) {
+      if (plain_child_is_bml < 0) plain_child_is_bml = ctx.isBmlNamespace(child, parent_ns);
+      bml = plain_child_is_bml != 0;
+    } else {
+      bml = ctx.isBmlElement(child, prefixed, parent_ns, attrs.xmlns);
+    }
+    if (!bml) {
       reportSkipped(ctx, state, child, false);
     } else if (is(local, "required")) {
       readChildren(ctx, state, child, true);
