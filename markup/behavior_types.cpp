@@ -1,6 +1,7 @@
 #include "markup/behavior_types.h"
 
 #include <array>
+#include <cstring>
 
 #include "markup/ir.h"
 
@@ -22,13 +23,39 @@ constexpr std::array<std::string_view, 4> kFace = {"start", "attackPeak", "relax
 std::string_view behaviorTypeName(BehaviorType type) { return kNames[static_cast<size_t>(type)]; }
 
 std::optional<BehaviorType> behaviorTypeFromName(std::string_view name) {
-  // Only names of the same length and first letter are compared in full.
-  for (size_t i = 0; i < kNames.size(); ++i) {
-    const std::string_view candidate = kNames[i];
-    if (candidate.size() != name.size() || candidate[0] != name[0]) continue;
-    size_t k = 1;
-    while (k < name.size() && candidate[k] == name[k]) ++k;
-    if (k == name.size()) return static_cast<BehaviorType>(i);
+  // Every element name is looked up here: by length first, so that at most four names are
+  // compared, and those as a memcmp of a known size.
+  auto is = [&](std::string_view candidate) {
+    return std::memcmp(name.data(), candidate.data(), candidate.size()) == 0;
+  };
+  using T = BehaviorType;
+  switch (name.size()) {
+    case 4:
+      if (is("head")) return T::Head;
+      if (is("gaze")) return T::Gaze;
+      if (is("face")) return T::Face;
+      if (is("wait")) return T::Wait;
+      break;
+    case 6: if (is("speech")) return T::Speech; break;
+    case 7:
+      if (is("gesture")) return T::Gesture;
+      if (is("posture")) return T::Posture;
+      break;
+    case 8:
+      if (is("pointing")) return T::Pointing;
+      if (is("faceFacs")) return T::FaceFacs;
+      break;
+    case 9:
+      if (is("gazeShift")) return T::GazeShift;
+      if (is("faceShift")) return T::FaceShift;
+      break;
+    case 10:
+      if (is("faceLexeme")) return T::FaceLexeme;
+      if (is("locomotion")) return T::Locomotion;
+      break;
+    case 12: if (is("postureShift")) return T::PostureShift; break;
+    case 18: if (is("headDirectionShift")) return T::HeadDirectionShift; break;
+    default: break;
   }
   return std::nullopt;
 }

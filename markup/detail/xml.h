@@ -5,6 +5,7 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -33,12 +34,17 @@ class LineIndex {
   // first bad byte (whose position can still be asked for).
   Scan build(std::string_view text);
   SourcePos at(size_t offset) const {
-    // Most positions are asked for on the line of the one before (an element's attributes):
-    // answered here without a search.
-    const size_t h = hint_;
-    if (ascii_ && h < starts_.size() && starts_[h] <= offset &&
-        (h + 1 == starts_.size() ? offset <= text_.size() : offset < starts_[h + 1]))
-      return {static_cast<uint32_t>(h + 1), static_cast<uint32_t>(offset - starts_[h] + 1)};
+    // Most positions are asked for on the line of the one before (an element's attributes)
+    // or on the next line (the next element): answered here without a search.
+    if (ascii_) {
+      for (size_t h = hint_, last = std::min(hint_ + 2, starts_.size()); h < last; ++h) {
+        if (offset < starts_[h]) break;
+        if (h + 1 == starts_.size() ? offset <= text_.size() : offset < starts_[h + 1]) {
+          hint_ = h;
+          return {static_cast<uint32_t>(h + 1), static_cast<uint32_t>(offset - starts_[h] + 1)};
+        }
+      }
+    }
     return search(offset);
   }
 
