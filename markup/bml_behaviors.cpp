@@ -158,7 +158,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
         setParam(beh, spec.name, text, *v);
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name.data(), el),
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
@@ -168,7 +168,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
         setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name.data(), el),
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a valid integer; behaviour dropped", beh.id);
       return false;
     }
@@ -345,7 +345,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
   for (const AttributeEntry& entry : attrs.all()) {
-    const std::string_view name = entry.name;
+    const std::string_view name = entry.name();
     if (is(name, "id") || is(name, "xmlns")) continue;
     // Computed here for every attribute: a sync binding holds it.
     const SourcePos apos = ctx.src.posOfName(name.data(), el);

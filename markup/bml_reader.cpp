@@ -228,9 +228,9 @@ bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_vi
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const AttributeEntry entry{a.name(), a.value()};
+    const std::string_view name = a.name();
+    const AttributeEntry entry{name.data(), name.size(), a.value()};
     out.add(entry);
-    const std::string_view name = entry.name;
     switch (name.empty() ? 0 : name[0]) {
       case 'x':
         if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value;

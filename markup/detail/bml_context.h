@@ -164,9 +164,13 @@ struct BlockState {
 // What the walk over a block's children learns in one pass over an element's attributes, so
 // that nothing looks an attribute up by name (a linear scan each time) or measures a name again
 // afterwards.
+// Plain pointers and a length, not a string_view: a trivial type, so that the entries an
+// element does not use are never initialised.
 struct AttributeEntry {
-  std::string_view name;  // in the parsed buffer
-  const char* value;      // NUL-terminated, in the parsed buffer
+  const char* name_data;  // in the parsed buffer
+  size_t name_size;
+  const char* value;  // NUL-terminated, in the parsed buffer
+  std::string_view name() const { return {name_data, name_size}; }
 };
 struct ElementAttributes {
   const char* xmlns = nullptr;  // value of the first xmlns=, or null when there is none
