@@ -79,7 +79,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   };
   while (i + 16 <= n) {
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
-    if (_mm_movemask_epi8(v) | _mm_movemask_epi8(_mm_cmpeq_epi8(v, zero))) {
+    if (_mm_movemask_epi8(_mm_or_si128(v, _mm_cmpeq_epi8(v, zero))) != 0) {  // a byte >= 0x80 or a NUL
       i = scanBytes(i, i + 16, scan);
       if (i == std::string_view::npos) break;
       continue;
@@ -132,13 +132,20 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     out.error(BmlWarning::PARSING_FAILURE, file_, lines_.at(scan.bad), scan.nul ? "NUL byte in document" : "invalid UTF-8 sequence");
     return false;
   }
-  buffer_.assign(bytes.data(), bytes.size());
+  buffer_size_ = bytes.size();
+  if (buffer_size_ <= kInlineBytes) {
+    buffer_ = inline_;
+  } else {
+    heap_.reset(new char[buffer_size_]);
+    buffer_ = heap_.get();
+  }
+  if (buffer_size_ > 0) std::memcpy(buffer_, bytes.data(), buffer_size_);
   // parse_ws_pcdata keeps the spaces between speech markers; readers skip whitespace-only text.
   // No parse_doctype: a DOCTYPE is skipped, never expanded.
   unsigned options = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_eol |
                      pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
   pugi::xml_parse_result result =
-      doc_.load_buffer_inplace(buffer_.data(), buffer_.size(), options, pugi::encoding_utf8);
+      doc_.load_buffer_inplace(buffer_, buffer_size_, options, pugi::encoding_utf8);
   if (!result) {
     size_t offset = result.offset < 0 ? 0 : static_cast<size_t>(result.offset);
     // A mismatched end tag is reported at its name; point at its '<' as for any element.
@@ -184,9 +191,9 @@ SourcePos XmlSource::pos(pugi::xml_node node) const {
   if (!node || !indexed_) return {};
   size_t o;
   const char* name = node.name();
-  if (node.type() == pugi::node_element && name >= buffer_.data() && name < buffer_.data() + buffer_.size()) {
+  if (node.type() == pugi::node_element && name >= buffer_ && name < buffer_ + buffer_size_) {
     // Parsed in place: the name lies at its offset in the source (offset_debug would say the same).
-    o = static_cast<size_t>(name - buffer_.data());
+    o = static_cast<size_t>(name - buffer_);
   } else {
     ptrdiff_t offset = node.offset_debug();
     if (offset < 0) return {};
@@ -200,8 +207,8 @@ SourcePos XmlSource::pos(pugi::xml_node node) const {
 }
 
 size_t XmlSource::sourceSpan(pugi::xml_node element) const {
-  const char* const begin = buffer_.data();
-  const char* const end = begin + buffer_.size();
+  const char* const begin = buffer_;
+  const char* const end = begin + buffer_size_;
   const char* from = element.name();
   if (from < begin || from >= end) return 0;
   pugi::xml_node after;

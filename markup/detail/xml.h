@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -77,8 +78,7 @@ class XmlSource {
   // Position of a name pugixml parsed in place (an element's or attribute's), read from where
   // it lies in the buffer; the element's position when the name is not in the buffer.
   SourcePos posOfName(const char* name, pugi::xml_node element) const {
-    if (name >= buffer_.data() && name < buffer_.data() + buffer_.size())
-      return lines_.at(static_cast<size_t>(name - buffer_.data()));
+    if (name >= buffer_ && name < buffer_ + buffer_size_) return lines_.at(static_cast<size_t>(name - buffer_));
     return pos(element);
   }
   // Position of the first character of the attribute's name in the start tag; falls back to
@@ -86,8 +86,8 @@ class XmlSource {
   SourcePos pos(pugi::xml_node node, pugi::xml_attribute attr) const;
   // pos(element) given the element's name() already in hand.
   SourcePos posOfElement(pugi::xml_node element, const char* name) const {
-    if (name > buffer_.data() && name < buffer_.data() + buffer_.size()) {
-      size_t o = static_cast<size_t>(name - buffer_.data());
+    if (name > buffer_ && name < buffer_ + buffer_size_) {
+      size_t o = static_cast<size_t>(name - buffer_);
       while (o > 0 && text_[o] != '<') --o;
       return lines_.at(o);
     }
@@ -101,7 +101,13 @@ class XmlSource {
 
  private:
   std::string_view text_;  // the caller's bytes, untouched
-  std::string buffer_;     // pugixml's in-place copy
+  // pugixml's in-place copy: in inline_ when the document fits (a typical block does), so that
+  // reading one allocates nothing for it.
+  static constexpr size_t kInlineBytes = 4096;
+  char* buffer_ = nullptr;
+  size_t buffer_size_ = 0;
+  std::unique_ptr<char[]> heap_;
+  char inline_[kInlineBytes];
   std::string file_;
   pugi::xml_document doc_;
   LineIndex lines_;
