@@ -55,8 +55,7 @@ size_t LineIndex::scanBytes(size_t i, size_t stop, Scan& scan) {
 LineIndex::Scan LineIndex::build(std::string_view text) {
   text_ = text;
   hint_ = 0;
-  starts_.clear();
-  starts_.reserve(text.size() / 32 + 2);
+  starts_.reset(text.size());
   starts_.push_back(0);
   ascii_ = true;
   Scan scan;
@@ -107,11 +106,9 @@ SourcePos LineIndex::search(size_t offset) const {
     size_t steps = 0;
     while (h + 1 < count && starts_[h + 1] <= offset && steps < 8) ++h, ++steps;
     if (h + 1 < count && starts_[h + 1] <= offset)
-      h = static_cast<size_t>(std::upper_bound(starts_.begin() + static_cast<ptrdiff_t>(h), starts_.end(), offset) -
-                              starts_.begin()) - 1;
+      h = static_cast<size_t>(std::upper_bound(starts_.begin() + h, starts_.end(), offset) - starts_.begin()) - 1;
   } else {
-    h = static_cast<size_t>(std::upper_bound(starts_.begin(), starts_.begin() + static_cast<ptrdiff_t>(h), offset) -
-                            starts_.begin()) - 1;
+    h = static_cast<size_t>(std::upper_bound(starts_.begin(), starts_.begin() + h, offset) - starts_.begin()) - 1;
   }
   hint_ = h;
   size_t line = h + 1;  // 1-based

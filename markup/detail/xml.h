@@ -56,7 +56,48 @@ class LineIndex {
   SourcePos search(size_t offset) const;
 
   std::string_view text_;
-  std::vector<size_t> starts_;
+  // Offsets of line starts: in the index itself for a document of up to kInline lines (no
+  // allocation), else on the heap.
+  class Starts {
+   public:
+    Starts() = default;
+    Starts(const Starts&) = delete;  // data_ may point into the object itself
+    Starts& operator=(const Starts&) = delete;
+    size_t operator[](size_t i) const { return data_[i]; }
+    size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    const size_t* begin() const { return data_; }
+    const size_t* end() const { return data_ + size_; }
+    // bytes: the text's size, for a first guess at the heap's capacity.
+    void reset(size_t bytes) {
+      heap_.clear();
+      data_ = inline_;
+      size_ = 0;
+      bytes_ = bytes;
+    }
+    void push_back(size_t offset) {
+      if (data_ == inline_ && size_ < kInline) {
+        inline_[size_++] = offset;
+        return;
+      }
+      if (data_ == inline_) {
+        heap_.reserve(std::max(bytes_ / 32 + 2, 2 * kInline));
+        heap_.assign(inline_, inline_ + size_);
+      }
+      heap_.push_back(offset);
+      data_ = heap_.data();
+      size_ = heap_.size();
+    }
+
+   private:
+    static constexpr size_t kInline = 64;
+    size_t inline_[kInline];
+    const size_t* data_ = inline_;
+    size_t size_ = 0;
+    size_t bytes_ = 0;
+    std::vector<size_t> heap_;
+  };
+  Starts starts_;
   bool ascii_ = false;       // no byte >= 0x80: a column is the byte distance from the line start
   mutable size_t hint_ = 0;  // index into starts_ of the line last found
 };
