@@ -160,7 +160,8 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
 }
 
 void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_doc) {
-  Block block;
+  // Built in place; popped again when it fails.
+  Block& block = doc.blocks.emplace_back();
   block.pos = ctx.src.pos(el);
   block.dialect = dialectName(ctx.dialect);
   ctx.block_id.clear();
@@ -170,6 +171,7 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   if (id.empty()) {
     if (!ctx.legacy() || !hasElementChild(el)) {
       ctx.error(BmlWarning::PARSING_FAILURE, block.pos, "<bml> block has no id; block dropped");
+      doc.blocks.pop_back();
       return;
     }
     id = "anima-" + std::to_string(ctx.options.document_index + 1);
@@ -213,7 +215,7 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   block.behaviors.reserve(std::min(children, kMaxBlockElements));
   BlockState state(block);
   readChildren(ctx, state, el, false);
-  if (resolveBlockReferences(ctx, state)) doc.blocks.push_back(std::move(block));
+  if (!resolveBlockReferences(ctx, state)) doc.blocks.pop_back();
 }
 
 }  // namespace
