@@ -148,22 +148,33 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
   return true;
 }
 
-// The highest-priority description this reader supports (SSML), or null.
-pugi::xml_node bestDescription(pugi::xml_node el) {
-  pugi::xml_node best;
+// The first <text> child and the highest-priority description this reader supports (SSML),
+// each null when there is none, in one pass over the children.
+struct SpeechChildren {
+  pugi::xml_node text;
+  pugi::xml_node description;
+};
+SpeechChildren speechChildren(pugi::xml_node el) {
+  SpeechChildren out;
   long best_priority = LONG_MIN;
   for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
-    if (c.type() != pugi::node_element || localName(c.name()) != "description") continue;
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view local = localName(c.name());
+    if (is(local, "text")) {
+      if (!out.text) out.text = c;
+      continue;
+    }
+    if (!is(local, "description")) continue;
     if (normaliseSpace(c.attribute("type").value()) != kSsmlType) continue;
     pugi::xml_attribute p = c.attribute("priority");
     if (!p) p = c.attribute("level");
     long priority = parseInteger(p.value()).value_or(0);
-    if (!best || priority > best_priority) {
-      best = c;
+    if (!out.description || priority > best_priority) {
+      out.description = c;
       best_priority = priority;
     }
   }
-  return best;
+  return out;
 }
 
 void checkAudio(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
@@ -183,13 +194,9 @@ void checkAudio(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
 
 bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
   TextCollector tc;
-  pugi::xml_node text_el;
-  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling())
-    if (c.type() == pugi::node_element && localName(c.name()) == "text") {
-      text_el = c;
-      break;
-    }
-  if (pugi::xml_node desc = bestDescription(el)) {
+  const SpeechChildren children = speechChildren(el);
+  const pugi::xml_node text_el = children.text;
+  if (pugi::xml_node desc = children.description) {
     pugi::xml_node speak = desc;
     for (pugi::xml_node c = desc.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element && localName(c.name()) == "speak") speak = c;
