@@ -84,7 +84,9 @@ std::string trimmed(std::string_view s) { return normaliseSpace(s); }
 
 // BML 1.0 gaze influence. NECK, the draft value the peer suites use, is read as HEAD without a
 // warning (bml/EXPECTATIONS.md §1, decision).
-std::string canonicalInfluence(std::string upper) { return upper == "NECK" ? std::string("HEAD") : upper; }
+void canonicaliseInfluence(std::string& upper) {
+  if (upper == "NECK") upper = "HEAD";
+}
 
 // Draft gaze modality -> BML 1.0 influence (bml-1.0.md §12; NECK then reads as HEAD).
 std::string modalityToInfluence(std::string upper) {
@@ -120,64 +122,68 @@ std::string draftFaceLexeme(pugi::xml_node el) {
   return {};
 }
 
-void setParam(Behavior& beh, std::string_view name, std::string text, std::optional<double> number) {
+// The parameter named name, added when the behaviour has none yet.
+Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
-    if (p.name == name) {
-      p.text = std::move(text);
-      p.numeric = number.has_value();
-      p.number = number.value_or(0.0);
-      return;
-    }
-  Param p;
-  p.name = std::string(name);
-  p.text = std::move(text);
+    if (same(p.name, name)) return p;
+  Param& p = beh.params.emplace_back();
+  p.name.assign(name);
+  return p;
+}
+
+void setParam(Behavior& beh, std::string_view name, std::string_view text, std::optional<double> number) {
+  Param& p = paramSlot(beh, name);
+  p.text.assign(text);
   p.numeric = number.has_value();
   p.number = number.value_or(0.0);
-  beh.params.push_back(std::move(p));
 }
 
 // Reads one parameter value; false (diagnosed) when a number does not parse.
 // The attribute's position is computed only for a diagnostic.
-bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, pugi::xml_attribute attr, Behavior& beh) {
-  std::string text = trimmed(attr.value());
+bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const AttributeEntry& attr, Behavior& beh) {
+  std::string scratch;
+  const std::string_view text = normalisedView(attr.value, scratch);
   switch (spec.kind) {
-    case Kind::Text: setParam(beh, spec.name, std::move(text), std::nullopt); return true;
-    case Kind::Enum:
-      setParam(beh, spec.name, spec.name == "influence" ? canonicalInfluence(toUpper(text)) : toUpper(text),
-               std::nullopt);
+    case Kind::Text: setParam(beh, spec.name, text, std::nullopt); return true;
+    case Kind::Enum: {
+      Param& p = paramSlot(beh, spec.name);
+      assignUpper(p.text, text);
+      if (is(spec.name, "influence")) canonicaliseInfluence(p.text);
+      p.numeric = false;
+      p.number = 0.0;
       return true;
+    }
     case Kind::Number:
       if (std::optional<double> v = parseNumber(text)) {
-        setParam(beh, spec.name, std::move(text), *v);
+        setParam(beh, spec.name, text, *v);
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
-                std::string(spec.name) + "=\"" + text + "\" is not a finite number; behaviour dropped", beh.id);
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
+                std::string(spec.name) + "=\"" + std::string(text) + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
       std::optional<long> v = parseInteger(text);
-      bool ok = v && *v >= 0 && *v <= 1000000 && (spec.name != "repetition" || *v >= 1);
+      bool ok = v && *v >= 0 && *v <= 1000000 && (!is(spec.name, "repetition") || *v >= 1);
       if (ok) {
         setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
-      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(el, attr),
-                std::string(spec.name) + "=\"" + text + "\" is not a valid integer; behaviour dropped", beh.id);
+      ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
+                std::string(spec.name) + "=\"" + std::string(text) + "\" is not a valid integer; behaviour dropped", beh.id);
       return false;
     }
   }
   return false;
 }
 
-const ParamSpec* findSpec(BehaviorType type, std::string_view name) {
-  for (const ParamSpec& s : paramSpecs(type))
-    if (s.name == name) return &s;
+const ParamSpec* findSpec(std::span<const ParamSpec> specs, std::string_view name) {
+  for (const ParamSpec& s : specs)
+    if (same(s.name, name)) return &s;
   return nullptr;
 }
 
 // Element name (and, in old dialects, its type=) -> behaviour type.
-std::optional<BehaviorType> elementType(BmlContext& ctx, pugi::xml_node el) {
-  std::string_view local = localName(el.name());
+std::optional<BehaviorType> elementType(BmlContext& ctx, pugi::xml_node el, std::string_view local) {
   std::optional<BehaviorType> type = behaviorTypeFromName(local);
   if (!ctx.legacy()) return type;
   std::string draft_type = toUpper(trimmed(el.attribute("type").value()));
@@ -220,7 +226,7 @@ void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
 
 bool isSyncPointOf(BehaviorType type, std::string_view sync) {
   for (std::string_view s : defaultSyncPoints(type))
-    if (s == sync) return true;
+    if (same(s, sync)) return true;
   return false;
 }
 
@@ -229,8 +235,20 @@ bool isSyncPointOf(BehaviorType type, std::string_view sync) {
 std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   static constexpr std::array<std::string_view, 8> kSync = {"start", "ready", "strokeStart", "stroke",
                                                             "strokeEnd", "relax", "end", "attackPeak"};
-  for (std::string_view s : kSync)
-    if (s == attribute) return s;
+  // By length first: most attributes are not sync points, and a length rules them out.
+  switch (attribute.size()) {
+    case 3: if (is(attribute, "end")) return kSync[6]; break;
+    case 5:
+      if (is(attribute, "start")) return kSync[0];
+      if (is(attribute, "ready")) return kSync[1];
+      if (is(attribute, "relax")) return kSync[5];
+      break;
+    case 6: if (is(attribute, "stroke")) return kSync[3]; break;
+    case 9: if (is(attribute, "strokeEnd")) return kSync[4]; break;
+    case 10: if (is(attribute, "attackPeak")) return kSync[7]; break;
+    case 11: if (is(attribute, "strokeStart")) return kSync[2]; break;
+    default: break;
+  }
   if (legacy) {
     if (attribute == "stroke_start") return "strokeStart";
     if (attribute == "stroke_end") return "strokeEnd";
@@ -271,20 +289,22 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
   return true;
 }
 
-bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
-                         const ElementAttributes& attrs) {
-  std::optional<BehaviorType> type = elementType(ctx, el);
+bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
+                         bool required, const ElementAttributes& attrs) {
+  std::optional<BehaviorType> type = elementType(ctx, el, local);
   if (!type) return false;
   // Built in place; popped again when it is dropped.
   std::vector<Behavior>& list = state.block.behaviors;
   Behavior& beh = list.emplace_back();
   beh.type = *type;
-  beh.pos = ctx.src.pos(el);
+  beh.pos = ctx.src.posOfElement(el, local.data());  // the '<' is found stepping back over any prefix
   beh.required = required;
-  std::string_view local = localName(el.name());
 
-  std::string_view raw_id = attrs.id.value();  // lives as long as the source
-  beh.id = trimmed(raw_id);
+  std::string_view raw_id = attrs.id ? attrs.id : "";  // lives as long as the source
+  {
+    std::string scratch;
+    beh.id = normalisedView(raw_id, scratch);
+  }
   if (beh.id.empty()) {
     if (!ctx.legacy()) {
       ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
@@ -313,24 +333,24 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   }
   // The id as stored in the sets: a view of the document's bytes when it is the attribute as
   // written (the common case), else a copy.
-  const bool id_is_raw = beh.id == raw_id;
-  if (id_is_raw) state.ids.insert(raw_id);
-  else state.ids.insertCopy(beh.id);
-  if (std::span<const ParamSpec> specs = paramSpecs(beh.type); !specs.empty()) beh.params.reserve(specs.size());
+  const bool id_is_raw = same(beh.id, raw_id);
+  // Every branch above leaves an id that is not in the set yet.
+  if (id_is_raw) state.ids.insertNew(raw_id);
+  else state.ids.insertNewCopy(beh.id);
+  const std::span<const ParamSpec> specs = paramSpecs(beh.type);
+  if (!specs.empty()) beh.params.reserve(specs.size());
   if (attrs.sync_like > 0) beh.syncs.reserve(std::min<size_t>(attrs.sync_like, 8));
 
   bool ok = true;
   // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
-  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    std::string_view name = a.name();
-    if (name == "id" || name == "xmlns" || name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
-    const SourcePos apos = ctx.src.pos(el, a);
-    if (name.find(':') != std::string_view::npos) {
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
-                  "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
-      continue;
-    }
+  for (const AttributeEntry& entry : attrs.all()) {
+    const std::string_view name = entry.name();
+    if (is(name, "id") || is(name, "xmlns")) continue;
+    // Computed here for every attribute: a sync binding holds it.
+    const SourcePos apos = ctx.src.posOfName(name.data(), el);
+    // Prefixed names (custom attributes) are recognised after the names below, none of which
+    // has a prefix, so that the common case scans no name for ':'.
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
       if (sync != name)
         ctx.rewrite(Rewrite::SnakeCaseSync, apos, std::string(name) + "= read as " + std::string(sync) + "=");
@@ -344,30 +364,36 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       SyncBinding& binding = beh.syncs.emplace_back();
       binding.sync = sync;
       binding.pos = apos;
-      if (!readSyncRefValue(ctx, a.value(), apos, beh.id, binding.ref, beh.id)) {
+      if (!readSyncRefValue(ctx, entry.value, apos, beh.id, binding.ref, beh.id)) {
         beh.syncs.pop_back();
         ok = false;
         continue;
       }
       continue;
     }
-    if (name == "lexeme" && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+    if (is(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+      std::string scratch;
+      assignUpper(beh.lexeme, normalisedView(entry.value, scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
-        beh.lexeme = toUpper(trimmed(a.value())) + "_" + draft_type;
+        beh.lexeme += "_" + draft_type;
         ctx.rewrite(Rewrite::TypeToLexeme, apos, "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
-      } else {
-        beh.lexeme = toUpper(trimmed(a.value()));
       }
       continue;
     }
-    if (const ParamSpec* spec = findSpec(beh.type, name)) {
-      ok = readParam(ctx, *spec, el, a, beh) && ok;
+    if (const ParamSpec* spec = findSpec(specs, name)) {
+      ok = readParam(ctx, *spec, el, entry, beh) && ok;
       continue;
     }
-    if (beh.type == BehaviorType::Speech && (name == "ref" || name == "text" || name == "type")) continue;
+    if (beh.type == BehaviorType::Speech && (is(name, "ref") || is(name, "text") || is(name, "type"))) continue;
+    if (localName(name).size() != name.size()) {
+      if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+                  "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
+      continue;
+    }
     if (ctx.legacy()) {
       // Draft 1.0, Vienna, Greta and SmartBody spellings.
-      std::string upper = toUpper(trimmed(a.value()));
+      std::string upper = toUpper(trimmed(entry.value));
       if (name == "type") {
         if (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Head) {
           if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && el.attribute("lexeme")) continue;
@@ -398,14 +424,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       if (name == "repeats" && beh.type == BehaviorType::Head) {
         ctx.rewrite(Rewrite::Repeats, apos, "repeats= read as repetition=");
-        ok = readParam(ctx, kHeadParams[0], el, a, beh) && ok;
+        ok = readParam(ctx, kHeadParams[0], el, entry, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) &&
           (name == "modality" || name == "offsetangle" || name == "offsetdirection")) {
         ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
         if (name == "modality") setParam(beh, "influence", modalityToInfluence(upper), std::nullopt);
-        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], el, a, beh) && ok;
+        else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], el, entry, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && name == "stance") {
@@ -453,7 +479,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     list.pop_back();
     return true;
   }
-  for (const ParamSpec& spec : paramSpecs(beh.type))
+  for (const ParamSpec& spec : specs)
     if (!spec.fallback.empty() && !beh.param(spec.name))
       setParam(beh, spec.name, std::string(spec.fallback), spec.fallback_number);
   return true;

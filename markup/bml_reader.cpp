@@ -123,6 +123,8 @@ constexpr size_t kMaxBlockElements = 50000;
 void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
   // The default namespace in scope for the children, looked up once rather than per child.
   const std::string_view parent_ns = namespaceOfPrefix(parent, {});
+  // Whether an unprefixed child without its own xmlns= (nearly every child) is a BML element.
+  int plain_child_is_bml = -1;  // unknown until the first such child
   for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
     if (state.capped) return;
@@ -133,22 +135,33 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
                     " elements; this one and the rest are dropped");
       return;
     }
-    std::string_view local = localName(child.name());
-    const ElementAttributes attrs = scanAttributes(child);
-    if (!ctx.isBmlElement(child, parent_ns, attrs.xmlns)) {
+    const SplitName name = splitName(child.name());
+    const std::string_view local = name.local;
+    ElementAttributes attrs;
+    scanAttributes(child, attrs);
+    const bool prefixed = local.size() != name.qualified.size();
+    bool bml;
+    if (!prefixed && !attrs.xmlns) {
+      if (plain_child_is_bml < 0) plain_child_is_bml = ctx.isBmlNamespace(child, parent_ns);
+      bml = plain_child_is_bml != 0;
+    } else {
+      bml = ctx.isBmlElement(child, prefixed, parent_ns, attrs.xmlns);
+    }
+    if (!bml) {
       reportSkipped(ctx, state, child, false);
-    } else if (local == "required") {
+    } else if (is(local, "required")) {
       readChildren(ctx, state, child, true);
-    } else if (local == "constraint") {
+    } else if (is(local, "constraint")) {
       readConstraintElement(ctx, state, child, required);
-    } else if (!readBehaviorElement(ctx, state, child, required, attrs)) {
+    } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
     }
   }
 }
 
 void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_doc) {
-  Block block;
+  // Built in place; popped again when it fails.
+  Block& block = doc.blocks.emplace_back();
   block.pos = ctx.src.pos(el);
   block.dialect = dialectName(ctx.dialect);
   ctx.block_id.clear();
@@ -158,6 +171,7 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   if (id.empty()) {
     if (!ctx.legacy() || !hasElementChild(el)) {
       ctx.error(BmlWarning::PARSING_FAILURE, block.pos, "<bml> block has no id; block dropped");
+      doc.blocks.pop_back();
       return;
     }
     id = "anima-" + std::to_string(ctx.options.document_index + 1);
@@ -201,30 +215,30 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   block.behaviors.reserve(std::min(children, kMaxBlockElements));
   BlockState state(block);
   readChildren(ctx, state, el, false);
-  if (resolveBlockReferences(ctx, state)) doc.blocks.push_back(std::move(block));
+  if (!resolveBlockReferences(ctx, state)) doc.blocks.pop_back();
 }
 
 }  // namespace
 
 bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
 
-bool BmlContext::isBmlElement(pugi::xml_node node, std::string_view parent_default_ns,
-                              pugi::xml_attribute own_xmlns) const {
-  std::string_view name = node.name();
-  if (name.find(':') != std::string_view::npos) return isBmlElement(node);
-  return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns.value()) : parent_default_ns);
+bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_view parent_default_ns,
+                              const char* own_xmlns) const {
+  if (prefixed) return isBmlElement(node);
+  return isBmlNamespace(node, own_xmlns ? std::string_view(own_xmlns) : parent_default_ns);
 }
 
-ElementAttributes scanAttributes(pugi::xml_node el) {
-  ElementAttributes out;
+void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const char* name = a.name();
-    switch (name[0]) {
+    const std::string_view name = a.name();
+    const AttributeEntry entry{name.data(), name.size(), a.value()};
+    out.add(entry);
+    switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && std::strcmp(name, "xmlns") == 0) out.xmlns = a;
+        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value;
         break;
       case 'i':
-        if (!out.id && name[1] == 'd' && name[2] == 0) out.id = a;
+        if (!out.id && is(name, "id")) out.id = entry.value;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax
@@ -235,11 +249,10 @@ ElementAttributes scanAttributes(pugi::xml_node el) {
       default: break;
     }
   }
-  return out;
 }
 
 bool BmlContext::isBmlNamespace(pugi::xml_node node, std::string_view ns) const {
-  if (ns == kBmlNamespace || ns == kCoreExtensionsNamespace) return true;
+  if (same(ns, kBmlNamespace) || same(ns, kCoreExtensionsNamespace)) return true;
   if (!legacy()) return false;
   if (!prefixOf(node.name()).empty() && ns.empty()) return false;  // undeclared prefix (sbm:)
   return ns.empty() || ns == kMindmakersNamespace || ns == kMindmakersXsdNamespace;

@@ -5,7 +5,10 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <memory>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,15 +26,79 @@ inline constexpr int kMaxDepth = 256;
 // column in an all-ASCII text is a subtraction.
 class LineIndex {
  public:
-  explicit LineIndex(std::string_view text);
-  SourcePos at(size_t offset) const;
-  // The text holds no byte >= 0x80: a column is then the byte distance from the line start.
-  void setAscii(bool ascii) { ascii_ = ascii; }
+  struct Scan {
+    size_t bad = std::string_view::npos;  // offset of the first NUL byte or invalid UTF-8 sequence
+    bool nul = false;                     // the byte at bad is a NUL
+    size_t angle_brackets = 0;            // '<' before bad (all of them when the text is valid)
+  };
+  // Indexes text in the same pass that validates it: the text is scanned once, stopping at the
+  // first bad byte (whose position can still be asked for).
+  Scan build(std::string_view text);
+  SourcePos at(size_t offset) const {
+    // Most positions are asked for on the line of the one before (an element's attributes)
+    // or on the next line (the next element): answered here without a search.
+    if (ascii_) {
+      for (size_t h = hint_, last = std::min(hint_ + 2, starts_.size()); h < last; ++h) {
+        if (offset < starts_[h]) break;
+        if (h + 1 == starts_.size() ? offset <= text_.size() : offset < starts_[h + 1]) {
+          hint_ = h;
+          return {static_cast<uint32_t>(h + 1), static_cast<uint32_t>(offset - starts_[h] + 1)};
+        }
+      }
+    }
+    return search(offset);
+  }
 
  private:
+  // Bytes [i, stop) one at a time (a UTF-8 sequence may run past stop). Returns the offset
+  // reached, or npos after setting scan.bad.
+  size_t scanBytes(size_t i, size_t stop, Scan& scan);
+  SourcePos search(size_t offset) const;
+
   std::string_view text_;
-  std::vector<size_t> starts_;
-  bool ascii_ = false;
+  // Offsets of line starts: in the index itself for a document of up to kInline lines (no
+  // allocation), else on the heap.
+  class Starts {
+   public:
+    Starts() = default;
+    Starts(const Starts&) = delete;  // data_ may point into the object itself
+    Starts& operator=(const Starts&) = delete;
+    size_t operator[](size_t i) const { return data_[i]; }
+    size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    const size_t* begin() const { return data_; }
+    const size_t* end() const { return data_ + size_; }
+    // bytes: the text's size, for a first guess at the heap's capacity.
+    void reset(size_t bytes) {
+      heap_.clear();
+      data_ = inline_;
+      size_ = 0;
+      bytes_ = bytes;
+    }
+    void push_back(size_t offset) {
+      if (data_ == inline_ && size_ < kInline) {
+        inline_[size_++] = offset;
+        return;
+      }
+      if (data_ == inline_) {
+        heap_.reserve(std::max(bytes_ / 32 + 2, 2 * kInline));
+        heap_.assign(inline_, inline_ + size_);
+      }
+      heap_.push_back(offset);
+      data_ = heap_.data();
+      size_ = heap_.size();
+    }
+
+   private:
+    static constexpr size_t kInline = 64;
+    size_t inline_[kInline];
+    const size_t* data_ = inline_;
+    size_t size_ = 0;
+    size_t bytes_ = 0;
+    std::vector<size_t> heap_;
+  };
+  Starts starts_;
+  bool ascii_ = false;       // no byte >= 0x80: a column is the byte distance from the line start
   mutable size_t hint_ = 0;  // index into starts_ of the line last found
 };
 
@@ -49,25 +116,84 @@ class XmlSource {
 
   // Position of the element's `<`.
   SourcePos pos(pugi::xml_node node) const;
+  // Position of a name pugixml parsed in place (an element's or attribute's), read from where
+  // it lies in the buffer; the element's position when the name is not in the buffer.
+  SourcePos posOfName(const char* name, pugi::xml_node element) const {
+    if (name >= buffer_ && name < buffer_ + buffer_size_) return lines_.at(static_cast<size_t>(name - buffer_));
+    return pos(element);
+  }
   // Position of the first character of the attribute's name in the start tag; falls back to
   // the element when the attribute cannot be found.
   SourcePos pos(pugi::xml_node node, pugi::xml_attribute attr) const;
-  SourcePos posOfOffset(size_t offset) const { return lines_->at(offset); }
+  // pos(element) given the element's name() already in hand.
+  SourcePos posOfElement(pugi::xml_node element, const char* name) const {
+    if (name > buffer_ && name < buffer_ + buffer_size_) {
+      size_t o = static_cast<size_t>(name - buffer_);
+      while (o > 0 && text_[o] != '<') --o;
+      return lines_.at(o);
+    }
+    return pos(element);
+  }
+  SourcePos posOfOffset(size_t offset) const { return lines_.at(offset); }
+  // Bytes of source from the element's name to the next node in document order (to the end
+  // of the buffer when none follows), or 0 when unknown: at least the length of any text
+  // inside the element, so enough to reserve for it.
+  size_t sourceSpan(pugi::xml_node element) const;
 
  private:
   std::string_view text_;  // the caller's bytes, untouched
-  std::string buffer_;     // pugixml's in-place copy
+  // pugixml's in-place copy: in inline_ when the document fits (a typical block does), so that
+  // reading one allocates nothing for it.
+  static constexpr size_t kInlineBytes = 4096;
+  char* buffer_ = nullptr;
+  size_t buffer_size_ = 0;
+  std::unique_ptr<char[]> heap_;
+  char inline_[kInlineBytes];
   std::string file_;
   pugi::xml_document doc_;
-  std::optional<LineIndex> lines_;
+  LineIndex lines_;
+  bool indexed_ = false;
 };
 
 // Namespace URI bound to the element's prefix (or the default namespace), walking ancestors.
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
 std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix);
-// Local name without prefix.
-std::string_view localName(std::string_view qualified);
+// a == b for the short names and ids the readers compare. std::string_view's == goes through a
+// three-way compare that calls memcmp; a byte loop over a few bytes is cheaper.
+inline bool same(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  if (a.size() > 16) return std::memcmp(a.data(), b.data(), a.size()) == 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+
+// text == literal, as a compare of a known number of bytes (which the compiler inlines).
+template <size_t N>
+inline bool is(std::string_view text, const char (&literal)[N]) {
+  return text.size() == N - 1 && std::memcmp(text.data(), literal, N - 1) == 0;
+}
+
+// A name and its part after the prefix, measured in one pass (no strlen, no second scan).
+struct SplitName {
+  std::string_view qualified;
+  std::string_view local;  // qualified without "prefix:"
+};
+inline SplitName splitName(const char* name) {
+  size_t n = 0, local = 0;
+  for (; name[n] != 0; ++n)
+    if (name[n] == ':' && local == 0) local = n + 1;
+  return {std::string_view(name, n), std::string_view(name + local, n - local)};
+}
+
+// Local name without prefix. Names are short: a loop beats memchr.
+inline std::string_view localName(std::string_view qualified) {
+  for (size_t i = 0; i < qualified.size(); ++i)
+    if (qualified[i] == ':') return qualified.substr(i + 1);
+  return qualified;
+}
+inline std::string_view localName(const char* qualified) { return splitName(qualified).local; }
 std::string_view prefixOf(std::string_view qualified);
 
 // Strict number parsing for user attributes (pugixml's as_double silently accepts garbage).
@@ -75,12 +201,34 @@ std::string_view prefixOf(std::string_view qualified);
 std::optional<double> parseNumber(std::string_view text);
 std::optional<long> parseInteger(std::string_view text);
 
+inline bool isXmlSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
 // Collapses runs of XML whitespace to single spaces and trims both ends.
 std::string normaliseSpace(std::string_view text);
 // Streaming form: appends text to out, collapsing whitespace as normaliseSpace would over the
 // concatenation of every piece appended so far. pending (the previous piece ended in white
 // space after content) is passed in and returned. A space still pending at the end is dropped.
 bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending);
+// The text normaliseSpace returns, without a copy when the text is already normal (ids,
+// lexemes, numbers, nearly every attribute value): a view of text, else of scratch.
+inline std::string_view normalisedView(std::string_view text, std::string& scratch) {
+  const size_t n = text.size();
+  if (n == 0) return text;
+  if (!isXmlSpace(text[0]) && !isXmlSpace(text[n - 1])) {
+    size_t i = 1;
+    for (; i + 1 < n; ++i) {
+      const char c = text[i];
+      if (static_cast<unsigned char>(c) > ' ') continue;
+      if (isXmlSpace(c) && (c != ' ' || isXmlSpace(text[i + 1]))) break;
+    }
+    if (i + 1 >= n) return text;
+  }
+  scratch.clear();
+  appendNormalisedSpace(scratch, text, false);
+  return scratch;
+}
 std::string toUpper(std::string_view text);
+// out = toUpper(text), reusing out's storage.
+void assignUpper(std::string& out, std::string_view text);
 
 }  // namespace anima::markup::detail
