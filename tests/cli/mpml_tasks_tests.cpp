@@ -4,6 +4,8 @@
 // event time (the interrupted block reports its end then, before the new block starts), a lower
 // one waits for it, an equal one runs with it. Pending task blocks are submitted in time order
 // across the documents of a run.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -16,7 +18,9 @@ using anima::test::scheduleOf;
 
 namespace {
 
-const std::string kDir = std::string(ANIMA_BINARY_DIR) + "/mpml_tasks_tests";
+// One folder per test process: ctest runs the cases side by side, and several write the same
+// file names.
+const std::string kDir = std::string(ANIMA_BINARY_DIR) + "/mpml_tasks_tests/" + std::to_string(::getpid());
 
 // A lecture (started at load) and an alarm whose priority is the parameter, started only by an
 // event. The lecture's speech lasts several seconds; its gesture follows it.
