@@ -38,6 +38,15 @@ bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
   return false;
 }
 
+// The next pass's queue becomes the current one.
+void ConstraintGraph::nextPass() {
+  std::swap(pass_, next_pass_);
+  pass_lo_ = next_lo_;
+  pass_hi_ = next_hi_;
+  next_lo_ = static_cast<int>(next_pass_.size());
+  next_hi_ = -1;
+}
+
 void ConstraintGraph::clearQueues() {
   for (int w = pass_lo_; w <= pass_hi_; ++w) pass_[static_cast<size_t>(w)] = 0;
   for (int w = next_lo_; w <= next_hi_; ++w) next_pass_[static_cast<size_t>(w)] = 0;
@@ -108,11 +117,7 @@ void ConstraintGraph::computeLatest() {
         }
       }
     }
-    std::swap(pass_, next_pass_);
-    pass_lo_ = next_lo_;
-    pass_hi_ = next_hi_;
-    next_lo_ = static_cast<int>(next_pass_.size());
-    next_hi_ = -1;
+    nextPass();
   }
   pass_lo_ = static_cast<int>(pass_.size());
   pass_hi_ = -1;
@@ -292,11 +297,7 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         }
       }
     }
-    std::swap(pass_, next_pass_);
-    pass_lo_ = next_lo_;
-    pass_hi_ = next_hi_;
-    next_lo_ = static_cast<int>(next_pass_.size());
-    next_hi_ = -1;
+    nextPass();
   }
   pass_lo_ = static_cast<int>(pass_.size());
   pass_hi_ = -1;

@@ -150,6 +150,7 @@ class ConstraintGraph {
     if (w > hi) hi = w;
   }
   void clearQueues();
+  void nextPass();
 
   int nodes_ = 0;
   uint64_t work_ = 0;

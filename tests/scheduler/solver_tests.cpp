@@ -364,19 +364,23 @@ TEST_CASE("selfContradictingBehavioursAreDroppedTogetherAndTheRestKept") {
   CHECK(s.plan.timeOf("h2", "start") == doctest::Approx(s.plan.timeOf("g0", "end")));
 }
 
-TEST_CASE("manyConstraintConflictsAreBrokenTogetherByTheCycleRule") {
-  // Each pair: h ends before g starts, but h starts at g's end. The cycle rule drops the
-  // behaviour whose own timing attribute is on the cycle (h), never g, and never a constraint.
+// Pairs g_i (starting at 0.5 i) and h_i (starting at g_i's end); conflict makes each pair
+// contradict itself: by a before-constraint (h_i ends before g_i starts), or by h_i's own end
+// (at g_i's start).
+namespace {
+enum class PairConflict { Constraint, OwnEnd };
+markup::Block conflictingPairs(int pairs, PairConflict conflict) {
   markup::Block b;
-  constexpr int kPairs = 100;
-  for (int i = 0; i < kPairs; ++i) {
+  for (int i = 0; i < pairs; ++i) {
     const std::string n = std::to_string(i);
     auto g = behavior("g" + n, markup::BehaviorType::Gesture, "BEAT");
     bind(g, "start", blockAt(0.5 * i));
     b.behaviors.push_back(g);
     auto h = behavior("h" + n, markup::BehaviorType::Head, "NOD");
     bind(h, "start", ref("g" + n, "end"));
+    if (conflict == PairConflict::OwnEnd) bind(h, "end", ref("g" + n, "start"));
     b.behaviors.push_back(h);
+    if (conflict != PairConflict::Constraint) continue;
     markup::Constraint c;
     c.kind = markup::ConstraintKind::Before;
     c.has_ref = true;
@@ -384,7 +388,15 @@ TEST_CASE("manyConstraintConflictsAreBrokenTogetherByTheCycleRule") {
     c.terms.push_back(ref("h" + n, "end"));
     b.constraints.push_back(c);
   }
-  Solved s = solve(b);
+  return b;
+}
+}  // namespace
+
+TEST_CASE("manyConstraintConflictsAreBrokenTogetherByTheCycleRule") {
+  // Each pair: h ends before g starts, but h starts at g's end. The cycle rule drops the
+  // behaviour whose own timing attribute is on the cycle (h), never g, and never a constraint.
+  constexpr int kPairs = 100;
+  Solved s = solve(conflictingPairs(kPairs, PairConflict::Constraint));
   REQUIRE(s.ok);
   REQUIRE(s.plan.behaviors.size() == kPairs);
   for (const auto& pb : s.plan.behaviors) CHECK(s.plan.ir(pb).id[0] == 'g');
@@ -421,18 +433,7 @@ TEST_CASE("manyConflictsCostWorkLinearInTheirNumber") {
   // Each conflict, broken one solve of the whole block at a time, costs a solve per conflict:
   // work quadratic in their number. Broken together, twice as many cost about twice the work.
   auto work = [](int pairs) {
-    markup::Block b;
-    for (int i = 0; i < pairs; ++i) {
-      const std::string n = std::to_string(i);
-      auto g = behavior("g" + n, markup::BehaviorType::Gesture, "BEAT");
-      bind(g, "start", blockAt(0.5 * i));
-      b.behaviors.push_back(g);
-      auto h = behavior("h" + n, markup::BehaviorType::Head, "NOD");
-      bind(h, "start", ref("g" + n, "end"));
-      bind(h, "end", ref("g" + n, "start"));
-      b.behaviors.push_back(h);
-    }
-    Solved s = solve(b);
+    Solved s = solve(conflictingPairs(pairs, PairConflict::OwnEnd));
     REQUIRE(s.ok);
     CHECK(s.plan.behaviors.size() == static_cast<size_t>(pairs));
     return static_cast<double>(s.plan.solver_work);
