@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -46,15 +45,14 @@ struct ResolvedBinding {
   static constexpr int kAtStart = -1, kExternal = -2;
 };
 
-// Names (ids, sync keys) are short: compare them without a call to memcmp when they fit in
-// eight bytes, which most do.
+// Names (ids, sync keys) are short: compare them byte by byte, without a call, when they fit
+// in eight bytes, which most do.
 bool sameName(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   if (a.size() > 8) return a == b;
-  uint64_t x = 0, y = 0;
-  std::memcpy(&x, a.data(), a.size());
-  std::memcpy(&y, b.data(), b.size());
-  return x == y;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
 }
 
 // "stroke:1" ... "stroke:999": head iterations (repetition is capped at 1000), built once so
