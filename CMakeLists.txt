@@ -19,6 +19,14 @@ option(ANIMA_TESTS "Build the doctest suites" ON)
 set(ANIMA_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under CTest")
 
 find_package(pugixml REQUIRED)
+# Debian's libpugixml-dev ships the static library too: linked in, its accessors are direct
+# calls rather than calls through the PLT (the reader makes a few hundred per block), and the
+# binaries need no libpugixml.so at run time.
+if(TARGET pugixml::static)
+  set(ANIMA_PUGIXML pugixml::static)
+else()
+  set(ANIMA_PUGIXML pugixml::pugixml)
+endif()
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -71,7 +79,7 @@ anima_module(anima_face face)
 anima_link(anima_face PUBLIC glm::glm)
 
 anima_module(anima_markup markup)
-anima_link(anima_markup PRIVATE pugixml::pugixml)
+anima_link(anima_markup PRIVATE ${ANIMA_PUGIXML})
 
 anima_module(anima_scheduler scheduler)
 anima_link(anima_scheduler PUBLIC anima_markup)
@@ -93,7 +101,7 @@ if(ANIMA_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   add_executable(anima-bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench/main/bench_main.cpp)
-  target_link_libraries(anima-bench PRIVATE anima_realizer pugixml::pugixml benchmark::benchmark)
+  target_link_libraries(anima-bench PRIVATE anima_realizer ${ANIMA_PUGIXML} benchmark::benchmark)
   anima_warnings(anima-bench)
 endif()
 
