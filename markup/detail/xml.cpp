@@ -55,6 +55,7 @@ size_t LineIndex::scanBytes(size_t i, size_t stop, Scan& scan) {
 LineIndex::Scan LineIndex::build(std::string_view text) {
   text_ = text;
   hint_ = 0;
+  column_line_ = std::string_view::npos;
   starts_.reset(text.size());
   starts_.push_back(0);
   ascii_ = true;
@@ -115,8 +116,15 @@ SourcePos LineIndex::search(size_t offset) const {
   size_t start = starts_[h];
   if (ascii_) return {static_cast<uint32_t>(line), static_cast<uint32_t>(offset - start + 1)};
   uint32_t column = 1;
+  if (column_line_ == h && column_offset_ <= offset) {
+    start = column_offset_;
+    column = column_;
+  }
   for (size_t i = start; i < offset; ++i)
     if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;
+  column_line_ = h;
+  column_offset_ = offset;
+  column_ = column;
   return {static_cast<uint32_t>(line), column};
 }
 

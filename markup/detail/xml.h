@@ -100,6 +100,11 @@ class LineIndex {
   Starts starts_;
   bool ascii_ = false;       // no byte >= 0x80: a column is the byte distance from the line start
   mutable size_t hint_ = 0;  // index into starts_ of the line last found
+  // The last column counted on a line with non-ASCII text: the next position on that line
+  // counts on from it, so a long line with many positions costs its length once, not once per
+  // position.
+  mutable size_t column_line_ = std::string_view::npos, column_offset_ = 0;
+  mutable uint32_t column_ = 1;
 };
 
 // A loaded document. pugixml parses one private copy in place; positions are recovered from

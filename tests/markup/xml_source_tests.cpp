@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <vector>
 
 #include "markup/reader.h"
 
@@ -79,6 +80,34 @@ TEST_CASE("positionsOnLinesWithNonAsciiTextCountCodePoints") {
     REQUIRE(diags.size() == 1);
     CHECK(diags.items()[0].pos == expectedPos(text, offset));
   }
+}
+
+TEST_CASE("manyPositionsOnOneLongNonAsciiLineCountOnFromTheLastOne") {
+  // Every behaviour on one line after UTF-8 text, each with an unknown attribute (one warning
+  // each): the columns, counted on from the previous position, match the plain definition; so
+  // does the block's own unknown attribute, before them on the line.
+  std::string text = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b\" \xE2\x82\xAC=\"1\">";
+  std::vector<size_t> offsets;
+  for (int i = 0; i < 200; ++i) {
+    text += "\xC3\xA9\xE2\x82\xAC <head id=\"h" + std::to_string(i) + "\" lexeme=\"NOD\" ";
+    offsets.push_back(text.size());
+    text += "wobble=\"1\"/>";
+  }
+  text += "</bml>\n";
+  Diagnostics diags = read(text);
+  size_t checked = 0;
+  const size_t block_attribute = text.find("\xE2\x82\xAC=");
+  for (const auto& d : diags.items()) {
+    if (d.code != "UNKNOWN_ATTRIBUTE") continue;
+    if (d.message.find("wobble") == std::string::npos) {
+      CHECK(d.pos == expectedPos(text, block_attribute));
+      continue;
+    }
+    REQUIRE(checked < offsets.size());
+    CHECK(d.pos == expectedPos(text, offsets[checked]));
+    ++checked;
+  }
+  CHECK(checked == offsets.size());
 }
 
 TEST_CASE("theDepthLimitCountsNestingNotElements") {
