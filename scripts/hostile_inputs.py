@@ -4,6 +4,8 @@
   big_chain.bml  one block, ~50 MB: 800,000 gestures, each starting 0.1 s after the previous ends
   big_flat.bml   one block, ~54 MB: 1,200,000 independent head nods
   big_text.bml   one block, ~52 MB: a single speech of 8 million words
+  long_line.bml  one block on a single 2 MB line of non-ASCII text: 40,000 nods, each with an
+                 unknown attribute (a warning, with its column, for each)
   conflicts.bml  one block: a speech of 3,000 markers and 9,000 behaviours in 3,000 timing
                  conflicts of three kinds (stroke and relax on one marker; start and end on
                  another behaviour's end and start; a before-constraint against a reference)
@@ -47,6 +49,10 @@ def main():
                          f'<constraint id="x{i}"><before ref="c{i}:start"><sync ref="k{i}:end"/></before>'
                          '</constraint>')
     write(os.path.join(out, 'conflicts.bml'), conflicts + ['</bml>'])
+    with open(os.path.join(out, 'long_line.bml'), 'w', encoding='utf-8') as f:
+        f.write(f'<bml xmlns="{NS}" id="line">' +
+                ''.join(f'\u00e9\u20ac <head id="h{i}" lexeme="NOD" wobble="1"/>' for i in range(40_000)) +
+                '</bml>\n')
     with open(os.path.join(out, 'big_text.bml'), 'w') as f:
         f.write(f'<bml xmlns="{NS}" id="t"><speech id="s1"><text>' + 'hello world, ' * 4_000_000 +
                 '</text></speech></bml>')
