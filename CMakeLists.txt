@@ -103,6 +103,10 @@ if(ANIMA_BENCH)
   add_executable(anima-bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench/main/bench_main.cpp)
   target_link_libraries(anima-bench PRIVATE anima_realizer ${ANIMA_PUGIXML} benchmark::benchmark)
   anima_warnings(anima-bench)
+  # Instruction counts under callgrind (scripts/instruction_counts.sh).
+  add_executable(anima-bench-loop ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/loop_main.cpp)
+  target_link_libraries(anima-bench-loop PRIVATE anima_scheduler anima_markup ${ANIMA_PUGIXML})
+  anima_warnings(anima-bench-loop)
 endif()
 
 if(ANIMA_TESTS)

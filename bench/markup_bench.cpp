@@ -6,38 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "bench/typical_block.h"
 #include "markup/reader.h"
 #include "realizer/session.h"
 #include "scheduler/composer.h"
 
 namespace {
 
-// A typical block (~1 KB): speech with markers, a beat on a marker, a nod, a gaze, a face.
-std::string typicalBlock(int n) {
-  std::string id = "bml" + std::to_string(n);
-  std::string s =
-      "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"" + id + "\" characterId=\"doctor\">\n"
-      "  <speech id=\"s1\">\n"
-      "    <text>Welcome <sync id=\"tm1\"/>ladies and <sync id=\"tm2\"/>gentlemen, to the humble abode\n"
-      "      of the <sync id=\"tm3\"/>doctor. Please sit down and <sync id=\"tm4\"/>make yourselves at home.</text>\n"
-      "  </speech>\n"
-      "  <gesture id=\"g1\" lexeme=\"BEAT\" mode=\"RIGHT_HAND\" stroke=\"s1:tm1\"/>\n"
-      "  <gesture id=\"g2\" lexeme=\"BEAT\" mode=\"LEFT_HAND\" stroke=\"s1:tm3\" relax=\"s1:tm4\"/>\n"
-      "  <head id=\"h1\" lexeme=\"NOD\" repetition=\"2\" amount=\"0.4\" stroke=\"s1:tm2\"/>\n"
-      "  <gaze id=\"z1\" target=\"camera\" influence=\"HEAD\" start=\"0\" ready=\"s1:tm1\" relax=\"s1:tm4\"/>\n"
-      "  <faceLexeme id=\"f1\" lexeme=\"RAISE_BROWS\" amount=\"0.6\" start=\"s1:tm2\" end=\"s1:tm3+0.2\"/>\n"
-      "  <constraint id=\"c1\">\n"
-      "    <before ref=\"s1:end\"><sync ref=\"g2:end\"/></before>\n"
-      "  </constraint>\n"
-      "</bml>\n";
-  return s;
-}
-
 std::vector<std::string> blocksOfSize(size_t bytes) {
   std::vector<std::string> blocks;
   size_t total = 0;
   for (int i = 0; total < bytes || blocks.empty(); ++i) {
-    blocks.push_back(typicalBlock(i));
+    blocks.push_back(anima::bench::typicalBlock(i));
     total += blocks.back().size();
   }
   return blocks;
@@ -88,7 +68,7 @@ void BM_PugixmlParse_10MB(benchmark::State& s) { pugixmlParse(s, 10u << 20); }
 void BM_ParseSchedule_10MB(benchmark::State& s) { parseSchedule(s, 10u << 20); }
 
 void BM_SubmitToFirstFeedback(benchmark::State& state) {
-  const std::string block = typicalBlock(1);
+  const std::string block = anima::bench::typicalBlock(1);
   for (auto _ : state) {
     anima::realizer::Session session;
     session.submit(block, "bench.bml", ".", 0.0);

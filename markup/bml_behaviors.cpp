@@ -125,7 +125,7 @@ std::string draftFaceLexeme(pugi::xml_node el) {
 // The parameter named name, added when the behaviour has none yet.
 Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
-    if (same(p.name, name)) return p;
+    if (sameName(p.name, name)) return p;
   Param& p = beh.params.emplace_back();
   p.name.assign(name);
   return p;
@@ -178,7 +178,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
 
 const ParamSpec* findSpec(std::span<const ParamSpec> specs, std::string_view name) {
   for (const ParamSpec& s : specs)
-    if (same(s.name, name)) return &s;
+    if (sameName(s.name, name)) return &s;
   return nullptr;
 }
 
@@ -226,7 +226,7 @@ void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
 
 bool isSyncPointOf(BehaviorType type, std::string_view sync) {
   for (std::string_view s : defaultSyncPoints(type))
-    if (same(s, sync)) return true;
+    if (sameName(s, sync)) return true;
   return false;
 }
 
@@ -333,7 +333,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   }
   // The id as stored in the sets: a view of the document's bytes when it is the attribute as
   // written (the common case), else a copy.
-  const bool id_is_raw = same(beh.id, raw_id);
+  const bool id_is_raw = sameName(beh.id, raw_id);
   // Every branch above leaves an id that is not in the set yet.
   if (id_is_raw) state.ids.insertNew(raw_id);
   else state.ids.insertNewCopy(beh.id);

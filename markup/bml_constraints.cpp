@@ -52,7 +52,7 @@ struct Resolver {
   size_t find(std::string_view behavior) const {
     if (index.empty()) {
       for (size_t i = 0; i < block.behaviors.size(); ++i)
-        if (same(block.behaviors[i].id, behavior)) return i;
+        if (sameName(block.behaviors[i].id, behavior)) return i;
       return std::string_view::npos;
     }
     auto it = std::lower_bound(index.begin(), index.end(), behavior,
@@ -76,9 +76,9 @@ struct Resolver {
       return has_stroke && ref.iteration < target.number("repetition", 1) ? Resolution::Ok : Resolution::UnknownSync;
     }
     for (std::string_view s : defaultSyncPoints(target.type))
-      if (same(s, ref.sync)) return Resolution::Ok;
+      if (sameName(s, ref.sync)) return Resolution::Ok;
     for (const SpeechMarker& m : target.markers)
-      if (same(m.id, ref.sync)) return Resolution::Ok;
+      if (sameName(m.id, ref.sync)) return Resolution::Ok;
     return Resolution::UnknownSync;
   }
 };
@@ -198,7 +198,7 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
     for (pugi::xml_node s = c.first_child(); s && ok; s = s.next_sibling()) {
       if (s.type() != pugi::node_element) continue;
       const char* const sname = s.name();
-      if (!same(localName(sname), "sync")) {
+      if (!sameName(localName(sname), "sync")) {
         ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.posOfElement(s, sname),
                     "<" + std::string(sname) + "> in <" + std::string(local) + "> is not supported; ignored");
         continue;

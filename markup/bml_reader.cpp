@@ -252,7 +252,7 @@ void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
 }
 
 bool BmlContext::isBmlNamespace(pugi::xml_node node, std::string_view ns) const {
-  if (same(ns, kBmlNamespace) || same(ns, kCoreExtensionsNamespace)) return true;
+  if (sameName(ns, kBmlNamespace) || sameName(ns, kCoreExtensionsNamespace)) return true;
   if (!legacy()) return false;
   if (!prefixOf(node.name()).empty() && ns.empty()) return false;  // undeclared prefix (sbm:)
   return ns.empty() || ns == kMindmakersNamespace || ns == kMindmakersXsdNamespace;

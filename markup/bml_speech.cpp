@@ -92,7 +92,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         const std::string_view id_name = is_mark ? "name" : "id";
         for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
           const std::string_view name = a.name();
-          if (!id_attr && same(name, id_name)) id_attr = a;
+          if (!id_attr && sameName(name, id_name)) id_attr = a;
           else if (!time_attr && is(name, "time")) time_attr = a;
         }
         const std::string_view raw = id_attr.value();  // lives as long as the source

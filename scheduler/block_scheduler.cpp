@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "markup/names.h"
 #include "scheduler/constraint_graph.h"
 #include "scheduler/lexicon.h"
 
@@ -14,6 +15,7 @@ namespace {
 using markup::BehaviorType;
 using markup::BmlWarning;
 using markup::SourcePos;
+using markup::sameName;
 
 enum Tier { kSpeechTier = 0, kMotionTier = 1, kHoldTier = 2, kTierCount = 3 };
 
@@ -44,16 +46,6 @@ struct ResolvedBinding {
   double absolute;  // kExternal: the other block's point, relative to this block's start
   static constexpr int kAtStart = -1, kExternal = -2;
 };
-
-// Names (ids, sync keys) are short: compare them byte by byte, without a call, when they fit
-// in eight bytes, which most do.
-bool sameName(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  if (a.size() > 8) return a == b;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (a[i] != b[i]) return false;
-  return true;
-}
 
 // "stroke:1" ... "stroke:999": head iterations (repetition is capped at 1000), built once so
 // that keys are views and no block allocates them.
@@ -105,13 +97,13 @@ struct Scratch {
   std::vector<int> soft;  // soft edges being tried
   SpeechTimes speech;
   ConstraintGraph graph;
-  ConstraintGraph local;  // one behaviour alone (dropSelfContradictions)
+  ConstraintGraph local;  // one behaviour or constraint and what it names (breakLocalConflicts)
   std::vector<LocalSpan> local_spans;
   std::vector<int> local_named;
   std::vector<Term> terms;
   std::vector<std::vector<int>> dependents;  // per behaviour, who refers to it (dropCost)
-  std::vector<uint8_t> seen;
-  std::vector<int> stack;
+  std::vector<uint8_t> seen;  // dropCost: all clear between calls
+  std::vector<int> marked;
 };
 
 // Edge owners: behaviour b internal = 2b, behaviour b's own timing attributes = 2b+1,
@@ -150,10 +142,11 @@ void addDialectAliases(const markup::Block& block, const markup::Behavior& beh, 
   int a = find(anchor);
   if (a < 0) return;
   const double t = syncs[a].time_s;
-  std::vector<SyncTime> extra;
+  SyncTime extra[4];
+  size_t count = 0;
   for (const char* k : {"ready", "strokeStart", "stroke", "strokeEnd"})
-    if (find(k) < 0) extra.push_back({k, t});
-  syncs.insert(syncs.begin() + a + 1, extra.begin(), extra.end());
+    if (find(k) < 0) extra[count++] = {k, t};
+  syncs.insert(syncs.begin() + a + 1, extra, extra + count);
   if (find("relax") < 0) {
     int e = find("end");
     if (e >= 0) syncs.insert(syncs.begin() + e, SyncTime{"relax", syncs[e].time_s});
@@ -194,7 +187,7 @@ class BlockSolver {
   void localBindings(int beh);
   int local_origin_ = 0;
   bool channelConflicts(const std::vector<double>& t);
-  int nodeOf(const markup::SyncRef& ref, bool& external_ok, double& external_offset) const;
+  int nodeOf(const markup::SyncRef& ref, double& offset) const;
   int findBehavior(std::string_view id) const {
     if (x_.index.empty()) {  // a small block: no index, the first behaviour with the id
       const auto& behs = b_.behaviors;
@@ -413,8 +406,6 @@ bool BlockSolver::cascade() {
   return any;
 }
 
-// Node of a reference, or 0 (block start) with external_offset set for block-start and
-// cross-block references. -1 when it cannot be resolved (dropped or unknown).
 // Where a reference points: a behaviour and key index, or (behavior kAtStart) the block
 // start, or (kExternal) another block's point, absolute_s after this block's start. False
 // when it cannot be resolved (unknown, or dropped).
@@ -435,18 +426,14 @@ bool BlockSolver::locate(const markup::SyncRef& ref, Located& out) const {
   return true;
 }
 
-int BlockSolver::nodeOf(const markup::SyncRef& ref, bool& is_absolute, double& absolute_s) const {
+// Node of a reference in the block's graph, adding to offset the other block's time for a
+// cross-block one; -1 when it cannot be resolved.
+int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
   Located at;
-  is_absolute = false;
-  absolute_s = 0.0;
   if (!locate(ref, at)) return -1;
-  if (at.behavior == ResolvedBinding::kAtStart) {
-    is_absolute = true;
-    return origin_;
-  }
+  if (at.behavior == ResolvedBinding::kAtStart) return origin_;
   if (at.behavior == ResolvedBinding::kExternal) {
-    is_absolute = true;
-    absolute_s = at.absolute_s;
+    offset += at.absolute_s;
     return 0;
   }
   return state_[at.behavior].first_node + at.key;
@@ -493,11 +480,10 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
   for (size_t c = 0; c < b_.constraints.size(); ++c) {
     if (x_.constraint_dropped[c]) continue;
     addConstraint(g, c, [&](const markup::SyncRef& r, Term& out_term) {
-      bool absolute;
-      double abs_s;
-      int n = nodeOf(r, absolute, abs_s);
+      double offset = r.offset_s;
+      const int n = nodeOf(r, offset);
       if (n < 0) return false;
-      out_term = {n, r.offset_s + abs_s};
+      out_term = {n, offset};
       return true;
     });
   }
@@ -729,21 +715,26 @@ int BlockSolver::dropCost(int v, int limit) {
     }
     dependents_built_ = true;
   }
+  // seen is all clear between calls: only what this walk marks is cleared after it, so a
+  // cycle costs its candidates' closures, not a pass over every behaviour.
   auto& seen = x_.seen;
-  seen.assign(state_.size(), 0);
-  auto& stack = x_.stack;
-  stack.assign(1, v);
+  seen.resize(state_.size(), 0);
+  auto& marked = x_.marked;
+  marked.assign(1, v);
   seen[static_cast<size_t>(v)] = 1;
   int cost = 0;
-  while (!stack.empty()) {
-    const int u = stack.back();
-    stack.pop_back();
+  for (size_t next = 0; next < marked.size(); ++next) {
+    const int u = marked[next];
     if (state_[u].dropped) continue;
-    if (b_.behaviors[u].required) return kRequiredCost;
-    if (++cost > limit) return cost;
+    if (b_.behaviors[u].required) {
+      cost = kRequiredCost;
+      break;
+    }
+    if (++cost > limit) break;
     for (int d : dependents[static_cast<size_t>(u)])
-      if (!seen[static_cast<size_t>(d)]) seen[static_cast<size_t>(d)] = 1, stack.push_back(d);
+      if (!seen[static_cast<size_t>(d)]) seen[static_cast<size_t>(d)] = 1, marked.push_back(d);
   }
+  for (int u : marked) seen[static_cast<size_t>(u)] = 0;
   return cost;
 }
 

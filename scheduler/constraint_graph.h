@@ -4,8 +4,9 @@
 // positive cycle means the system is infeasible; the solver then returns the cycle's edge
 // owners so the caller can drop the fewest behaviours. Every call is bounded: O(nodes * edges).
 //
-// Equalities are two opposite edges. Node 0 is the block start; every node must be reachable
-// from it (the block scheduler adds t >= block start for each point), or it is left at 0.
+// Equalities are two opposite edges. Node 0 is the block start; a node is bounded by it when
+// made with addNode(owner) (the block scheduler's points) or reached from it by edges, and an
+// unreached node is left at 0.
 //
 // Edges are either hard (always present) or soft: a soft edge is declared with the others but
 // stays off until enable() switches it on, and is switched off again when it does not fit. The

@@ -100,9 +100,9 @@ class IdSet {
   bool contains(std::string_view id) const {
     if (!hashed_.empty()) return hashed_.count(id) != 0;
     for (size_t i = 0; i < inline_count_; ++i)
-      if (same(inline_[i], id)) return true;
+      if (sameName(inline_[i], id)) return true;
     for (std::string_view v : views_)
-      if (same(v, id)) return true;
+      if (sameName(v, id)) return true;
     return false;
   }
   // The view is stored as is; false when the id was already there.

@@ -11,12 +11,6 @@
 #endif
 
 namespace anima::markup::detail {
-namespace {
-
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-}  // namespace
-
 size_t LineIndex::scanBytes(size_t i, size_t stop, Scan& scan) {
   const auto* p = reinterpret_cast<const unsigned char*>(text_.data());
   const size_t n = text_.size();
@@ -246,8 +240,8 @@ std::string_view namespaceOf(pugi::xml_node node) { return namespaceOfPrefix(nod
 
 std::optional<double> parseNumber(std::string_view text) {
   size_t b = 0, e = text.size();
-  while (b < e && isSpace(text[b])) ++b;
-  while (e > b && isSpace(text[e - 1])) --e;
+  while (b < e && isXmlSpace(text[b])) ++b;
+  while (e > b && isXmlSpace(text[e - 1])) --e;
   if (b == e) return std::nullopt;
   std::string_view s = text.substr(b, e - b);
   if (s.front() == '+') s.remove_prefix(1);
@@ -289,8 +283,8 @@ std::optional<double> parseNumber(std::string_view text) {
 
 std::optional<long> parseInteger(std::string_view text) {
   size_t b = 0, e = text.size();
-  while (b < e && isSpace(text[b])) ++b;
-  while (e > b && isSpace(text[e - 1])) --e;
+  while (b < e && isXmlSpace(text[b])) ++b;
+  while (e > b && isXmlSpace(text[e - 1])) --e;
   std::string_view s = text.substr(b, e - b);
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return std::nullopt;
@@ -304,9 +298,9 @@ std::string normaliseSpace(std::string_view text) {
   const char* p = text.data();
   size_t n = text.size();
   // Already normal (the common case for ids and attribute values): one copy.
-  bool normal = n == 0 || (!isSpace(p[0]) && !isSpace(p[n - 1]));
+  bool normal = n == 0 || (!isXmlSpace(p[0]) && !isXmlSpace(p[n - 1]));
   for (size_t i = 0; normal && i < n; ++i)
-    if (isSpace(p[i]) && (p[i] != ' ' || isSpace(p[i + 1]))) normal = false;  // p[n-1] is no space
+    if (isXmlSpace(p[i]) && (p[i] != ' ' || isXmlSpace(p[i + 1]))) normal = false;  // p[n-1] is no space
   if (normal) return std::string(text);
   std::string out;
   appendNormalisedSpace(out, text, false);
@@ -319,7 +313,7 @@ bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending
   char* w = out.data() + old;
   char* const begin = out.data();
   for (char c : text) {
-    if (isSpace(c)) {
+    if (isXmlSpace(c)) {
       pending = w != begin;
       continue;
     }

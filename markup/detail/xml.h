@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "markup/diagnostics.h"
+#include "markup/names.h"
 
 namespace anima::markup::detail {
 
@@ -164,15 +165,7 @@ class XmlSource {
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
 std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix);
-// a == b for the short names and ids the readers compare. std::string_view's == goes through a
-// three-way compare that calls memcmp; a byte loop over a few bytes is cheaper.
-inline bool same(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  if (a.size() > 16) return std::memcmp(a.data(), b.data(), a.size()) == 0;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (a[i] != b[i]) return false;
-  return true;
-}
+using markup::sameName;
 
 // text == literal, as a compare of a known number of bytes (which the compiler inlines).
 template <size_t N>

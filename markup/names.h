@@ -1,0 +1,20 @@
+#pragma once
+// Comparing the short names the IR is full of (ids, sync keys, lexemes): readers and the
+// scheduler compare them by the thousand per block.
+
+#include <cstring>
+#include <string_view>
+
+namespace anima::markup {
+
+// a == b. std::string_view's == goes through a three-way compare that calls memcmp; for the
+// few bytes of a typical name a byte loop is cheaper.
+inline bool sameName(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  if (a.size() > 16) return std::memcmp(a.data(), b.data(), a.size()) == 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+
+}  // namespace anima::markup
