@@ -95,6 +95,7 @@ struct Scratch {
   std::vector<std::pair<std::string_view, int>> index;
   std::vector<size_t> order;
   std::vector<int> soft;  // soft edges being tried
+  std::vector<std::pair<int, uint32_t>> tier_segments[kTierCount];  // (behaviour, segment) per tier
   SpeechTimes speech;
   ConstraintGraph graph;
   ConstraintGraph local;  // one behaviour or constraint and what it names (breakLocalConflicts)
@@ -231,6 +232,7 @@ class BlockSolver {
     return false;
   }
   bool required_dropped_ = false;
+  int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // declareSoft()
   uint64_t work_ = 0;  // solver work of the failed attempts and local graphs so far
 
   std::shared_ptr<const markup::Block> block_;
@@ -313,23 +315,24 @@ void BlockSolver::prepare() {
       continue;
     }
     auto points = markup::defaultSyncPoints(beh.type);
-    int reps = beh.type == BehaviorType::Head ? headRepetition(beh) : 1;
-    for (size_t p = 0; p < points.size(); ++p) {
-      x_.keys.push_back(points[p]);
-      if (points[p] == "stroke")
-        for (int r = 1; r < reps; ++r) x_.keys.push_back(iterationKey(r));
-    }
+    const int reps = beh.type == BehaviorType::Head ? headRepetition(beh) : 1;
+    // Head iterations follow the stroke, among the keys and among the segments.
+    size_t stroke = points.size();
+    if (reps > 1)
+      for (size_t p = 0; p < points.size(); ++p)
+        if (sameName(points[p], "stroke")) stroke = p;
+    x_.keys.insert(x_.keys.end(), points.begin(), points.begin() + std::min(stroke + 1, points.size()));
+    for (int r = 1; r < reps && stroke < points.size(); ++r) x_.keys.push_back(iterationKey(r));
+    if (stroke < points.size()) x_.keys.insert(x_.keys.end(), points.begin() + stroke + 1, points.end());
     st.key_count = static_cast<uint32_t>(x_.keys.size()) - st.first_key;
     // Segments follow the lexicon's phases; head iterations sit inside the stroke.
+    const size_t last_phase = static_cast<size_t>(lex->phase_count - 1);
+    const double wait = beh.type == BehaviorType::Wait ? std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0))) : 0.0;
     for (size_t p = 0; p + 1 < points.size(); ++p) {
-      const PhaseSpec& ph = lex->phases[std::min<size_t>(p, static_cast<size_t>(lex->phase_count - 1))];
-      double def = ph.default_s;
-      if (beh.type == BehaviorType::Wait) {
-        def = std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0)));
-      }
-      int tier = ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier;
-      segment(ph.min_s, def, ph.max_s, tier);
-      if (points[p] == "stroke")
+      const PhaseSpec& ph = lex->phases[std::min(p, last_phase)];
+      const double def = beh.type == BehaviorType::Wait ? wait : ph.default_s;
+      segment(ph.min_s, def, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier);
+      if (p == stroke)
         for (int r = 1; r < reps; ++r) segment(lex->cycle_s * 0.25, lex->cycle_s, 1e9, kMotionTier);
     }
   }
@@ -448,8 +451,7 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
     BehaviorState& st = state_[i];
     if (st.dropped) continue;
     int b = static_cast<int>(i);
-    st.first_node = g.nodeCount();
-    for (size_t k = 0; k < st.key_count; ++k) g.addNode(owners_.internal(b));
+    st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(b));
     auto segs = segments(b);
     for (size_t k = 0; k < segs.size(); ++k) {
       const Segment& s = segs[k];
@@ -524,18 +526,26 @@ void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
   }
 }
 
+// Declared tier by tier, so that each tier's soft equalities are one run of edge ids (every
+// other id: an equality is two edges), in behaviour and segment order.
 void BlockSolver::declareSoft(ConstraintGraph& g) {
-  for (int tier = 0; tier < kTierCount; ++tier)
-    for (size_t i = 0; i < state_.size(); ++i) {
-      const BehaviorState& st = state_[i];
-      if (st.dropped || st.key_count == 0) continue;
-      Segment* segs = x_.segments.data() + st.first_segment;
-      for (uint32_t k = 0; k + 1 < st.key_count; ++k) {
-        if (segs[k].tier != tier) continue;
-        int from = st.first_node + static_cast<int>(k);
-        segs[k].soft_edge = g.addSoftEquality(from + 1, from, segs[k].default_s, owners_.internal(static_cast<int>(i)));
-      }
+  for (auto& bucket : x_.tier_segments) bucket.clear();
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const BehaviorState& st = state_[i];
+    if (st.dropped || st.key_count == 0) continue;
+    for (uint32_t k = 0; k + 1 < st.key_count; ++k)
+      x_.tier_segments[static_cast<size_t>(x_.segments[st.first_segment + k].tier)].push_back({static_cast<int>(i), k});
+  }
+  for (int tier = 0; tier < kTierCount; ++tier) {
+    tier_first_edge_[tier] = g.edgeCount();
+    for (const auto& [i, k] : x_.tier_segments[static_cast<size_t>(tier)]) {
+      const BehaviorState& st = state_[static_cast<size_t>(i)];
+      Segment& seg = x_.segments[st.first_segment + k];
+      const int from = st.first_node + static_cast<int>(k);
+      seg.soft_edge = g.addSoftEquality(from + 1, from, seg.default_s, owners_.internal(i));
     }
+    tier_end_edge_[tier] = g.edgeCount();
+  }
 }
 
 void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
@@ -554,8 +564,8 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   };
   for (int tier = first_tier; tier < kTierCount; ++tier) {
     soft.clear();
-    for (size_t i = 0; i < state_.size(); ++i)
-      if (!state_[i].dropped) collect(i, tier);
+    for (int e = tier_first_edge_[tier]; e < tier_end_edge_[tier]; e += 2)
+      if (g.mayFit(e)) soft.push_back(e);
     if (soft.empty() || g.enable(soft)) continue;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped || g.work() > kSoftWorkBudget) continue;
@@ -602,9 +612,8 @@ void BlockSolver::localMaterialize(int whole) {
   ConstraintGraph& lg = x_.local;
   for (LocalSpan& sp : x_.local_spans) {
     if (sp.behavior != whole && sp.last_key - sp.first_key > kMaxLocalSpan) continue;
-    sp.base = lg.nodeCount();
     const int owner = owners_.internal(sp.behavior);
-    for (int k = sp.first_key; k <= sp.last_key; ++k) lg.addNode(owner);
+    sp.base = lg.addNodes(sp.last_key - sp.first_key + 1, owner);
     auto segs = segments(sp.behavior);
     for (int k = sp.first_key; k < sp.last_key; ++k) {
       const int from = sp.base + (k - sp.first_key);
@@ -815,10 +824,7 @@ bool BlockSolver::run(BlockPlan& out) {
     // with them at once, and only when that fails without them, as the tiers would.
     std::vector<int>& speech = x_.soft;
     speech.clear();
-    for (size_t i = 0; i < state_.size(); ++i)
-      if (!state_[i].dropped)
-        for (const Segment& seg : segments(static_cast<int>(i)))
-          if (seg.tier == kSpeechTier) speech.push_back(seg.soft_edge);
+    for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
     const bool speech_on = !speech.empty() && g.solveWith(speech);
     if (!speech_on && !g.solve()) {
       work_ += g.work();

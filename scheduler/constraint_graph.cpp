@@ -27,6 +27,20 @@ void ConstraintGraph::reset() {
   addNode();
 }
 
+int ConstraintGraph::addNodes(int count, int owner) {
+  const int first = nodes_;
+  nodes_v_.resize(static_cast<size_t>(nodes_ + count));
+  for (int v = first; v < first + count; ++v) nodes_v_[static_cast<size_t>(v)] = {-1, -1, -1, -1, 0, owner, true, v, 0.0};
+  nodes_ += count;
+  latest_.resize(static_cast<size_t>(nodes_), std::numeric_limits<double>::infinity());
+  const size_t words = static_cast<size_t>((nodes_ + 63) >> 6);
+  if (pass_.size() < words) {
+    pass_.resize(words, 0);
+    next_pass_.resize(words, 0);
+  }
+  return first;
+}
+
 bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
   int v = node;
   for (int i = 0; i <= max_steps; ++i) {
@@ -55,31 +69,32 @@ void ConstraintGraph::clearQueues() {
 }
 
 bool ConstraintGraph::solve() {
-  dist_.assign(static_cast<size_t>(nodes_), kUnset);
-  pred_edge_.assign(static_cast<size_t>(nodes_), -1);
-  for (Node& n : nodes_v_) n.relax_count = 0;
+  dist_.resize(static_cast<size_t>(nodes_));
+  pred_edge_.resize(static_cast<size_t>(nodes_));
   dist_[0] = 0.0;
+  pred_edge_[0] = -1;
   clearQueues();
   push(pass_, pass_lo_, pass_hi_, 0);
   // The bounds t >= t[0] as if node 0 had been scanned first: each bounded node is at 0 and
   // waits in the first pass. That start is not counted as a raise: a point raised once more
   // by its own chain is not suspect.
   for (int v = 1; v < nodes_; ++v) {
-    Node& n = nodes_v_[static_cast<size_t>(v)];
-    if (!n.bounded) continue;
-    dist_[static_cast<size_t>(v)] = 0.0;
-    pred_edge_[static_cast<size_t>(v)] = kFromStart;
-    push(pass_, pass_lo_, pass_hi_, v);
+    const bool bounded = nodes_v_[static_cast<size_t>(v)].bounded;
+    dist_[static_cast<size_t>(v)] = bounded ? 0.0 : kUnset;
+    pred_edge_[static_cast<size_t>(v)] = bounded ? kFromStart : -1;
+    if (bounded) pass_[static_cast<size_t>(v >> 6)] |= uint64_t{1} << (v & 63);
   }
+  pass_hi_ = (nodes_ - 1) >> 6;  // node 0 is queued: the range starts at word 0
   watched_ = -1;
   bool ok = run(false, true);
+  // Raised nodes were counted (relax_count); reset them for the next run.
   for (Node& n : nodes_v_) n.relax_count = 0;
-  if (ok) computeLatest();
+  if (!ok) return false;
+  computeLatest();
   // Nodes nothing reaches are unconstrained: place them at the block start.
-  if (ok)
-    for (auto& d : dist_)
-      if (d == kUnset) d = 0.0;
-  return ok;
+  for (auto& d : dist_)
+    if (d == kUnset) d = 0.0;
+  return true;
 }
 
 // Latest times: shortest paths to node 0 over the reversed hard edges (t[to] >= t[from] + w

@@ -32,6 +32,8 @@ class ConstraintGraph {
   // A node with t >= t[0] (a point no earlier than the block start), owned by owner: the same
   // as addNode() and addEdge(0, node, 0, owner), without scanning that edge in every solve.
   int addNode(int owner) { return add(true, owner); }
+  // count such nodes at once (a behaviour's sync points); returns the first.
+  int addNodes(int count, int owner);
   int nodeCount() const { return nodes_; }
 
   // t[to] >= t[from] + weight_s. Returns the edge index.

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "markup/names.h"
+
 namespace anima::scheduler {
 namespace {
 
@@ -83,12 +85,41 @@ bool typeNeedsLexeme(markup::BehaviorType type) {
   return type == BehaviorType::Gesture || type == BehaviorType::Head;
 }
 
+namespace {
+// Per type, its run of entries in kEntries (entries of a type are listed together) and its
+// default entry: a lookup scans only its type's lexemes.
+struct TypeRange {
+  uint16_t first = 0, end = 0;
+};
+constexpr std::array<TypeRange, markup::kBehaviorTypeCount> kTypeRanges = [] {
+  std::array<TypeRange, markup::kBehaviorTypeCount> r{};
+  for (size_t i = kEntries.size(); i-- > 0;) {
+    TypeRange& t = r[static_cast<size_t>(kEntries[i].type)];
+    if (t.end == 0) t.end = static_cast<uint16_t>(i + 1);
+    t.first = static_cast<uint16_t>(i);
+  }
+  return r;
+}();
+static_assert([] {
+  for (size_t i = 0; i < kEntries.size(); ++i) {
+    const TypeRange& t = kTypeRanges[static_cast<size_t>(kEntries[i].type)];
+    if (i < t.first || i >= t.end) return false;
+  }
+  for (const TypeRange& t : kTypeRanges)
+    for (size_t i = t.first; i < t.end; ++i)
+      if (kEntries[i].type != kEntries[t.first].type) return false;
+  return true;
+}(), "the entries of a type must be listed together");
+}  // namespace
+
 const LexiconEntry* findLexiconEntry(markup::BehaviorType type, std::string_view lexeme) {
+  const TypeRange& range = kTypeRanges[static_cast<size_t>(type)];
   const LexiconEntry* fallback = nullptr;
-  for (const auto& e : kEntries) {
-    if (e.type != type) continue;
-    if (typeNeedsLexeme(type)) {
-      if (e.lexeme == lexeme) return &e;
+  const bool by_lexeme = typeNeedsLexeme(type);
+  for (size_t i = range.first; i < range.end; ++i) {
+    const LexiconEntry& e = kEntries[i];
+    if (by_lexeme) {
+      if (markup::sameName(e.lexeme, lexeme)) return &e;
     } else if (e.lexeme.empty()) {
       fallback = &e;
     }
