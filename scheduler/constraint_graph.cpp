@@ -247,13 +247,14 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   return false;
 }
 
-inline bool ConstraintGraph::relax(int e, int u, double du, bool record_undo, bool want_cycle) {
+template <bool kRecordUndo, bool kWantCycle>
+inline bool ConstraintGraph::relax(int e, int u, double du) {
   const size_t i = static_cast<size_t>(e);
   const int to = edges_[i].to;
   const double cand = du + edges_[i].weight;
   double& dt = dist_[static_cast<size_t>(to)];
   if (cand <= dt + kEps) return true;
-  if (record_undo) undo_.push_back({to, dt, pred_edge_[static_cast<size_t>(to)]});
+  if constexpr (kRecordUndo) undo_.push_back({to, dt, pred_edge_[static_cast<size_t>(to)]});
   dt = cand;
   pred_edge_[static_cast<size_t>(to)] = e;
   const int count = ++nodes_v_[static_cast<size_t>(to)].relax_count;
@@ -262,10 +263,10 @@ inline bool ConstraintGraph::relax(int e, int u, double du, bool record_undo, bo
   // raised twice as the pass settles, then costs O(1) per raise, not O(chain).
   const bool suspicious = count >= 2 && (count & (count - 1)) == 0;
   // The pin test needs no cycle: only when the caller does not want one named.
-  const bool pinned = !want_cycle && (cand > latest_[static_cast<size_t>(to)] + kEps || to == watched_);
+  const bool pinned = !kWantCycle && (cand > latest_[static_cast<size_t>(to)] + kEps || to == watched_);
   if ((to == 0 && cand > kEps) || pinned ||
       (suspicious && predecessorsLoop(to, count == 2 ? std::min(nodes_, 64) : nodes_))) {
-    if (want_cycle) extractCycle(to);
+    if constexpr (kWantCycle) extractCycle(to);
     return false;
   }
   if (queued(to)) return true;
@@ -281,10 +282,16 @@ inline bool ConstraintGraph::relax(int e, int u, double du, bool record_undo, bo
 // queue needs one pass per link. A node raised behind the current one waits for the next pass;
 // more than |V| passes, or a loop in the predecessor graph (Tarjan 1981), is a positive cycle.
 bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
+  if (record_undo) return want_cycle ? runIn<true, true>() : runIn<true, false>();
+  return want_cycle ? runIn<false, true>() : runIn<false, false>();
+}
+
+template <bool kRecordUndo, bool kWantCycle>
+bool ConstraintGraph::runIn() {
   cycle_owners_.clear();
   for (int pass = 0; pass_lo_ <= pass_hi_; ++pass) {
     if (pass > nodes_) {
-      if (want_cycle) extractCycle(pass_lo_ * 64 + std::countr_zero(pass_[static_cast<size_t>(pass_lo_)]));
+      if (kWantCycle) extractCycle(pass_lo_ * 64 + std::countr_zero(pass_[static_cast<size_t>(pass_lo_)]));
       clearQueues();
       return false;
     }
@@ -298,14 +305,14 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
         if (du == kUnset) continue;
         for (int e = nodes_v_[static_cast<size_t>(u)].head; e >= 0; e = edges_[static_cast<size_t>(e)].next) {
           ++work_;
-          if (!relax(e, u, du, record_undo, want_cycle)) {
+          if (!relax<kRecordUndo, kWantCycle>(e, u, du)) {
             clearQueues();
             return false;
           }
         }
         for (int e = nodes_v_[static_cast<size_t>(u)].soft_head; e >= 0; e = edges_[static_cast<size_t>(e)].next) {
           ++work_;
-          if (!relax(e, u, du, record_undo, want_cycle)) {
+          if (!relax<kRecordUndo, kWantCycle>(e, u, du)) {
             clearQueues();
             return false;
           }

@@ -123,8 +123,12 @@ class ConstraintGraph {
   int find(int node);
   void unite(int a, int b, double offset_s);  // t[a] == t[b] + offset_s
   bool run(bool record_undo, bool want_cycle);
+  // run() compiled per mode: the tests of the two flags leave the relaxation loop.
+  template <bool kRecordUndo, bool kWantCycle>
+  bool runIn();
   // Relaxes edge e out of a node at du; false when the system is certainly infeasible.
-  bool relax(int e, int u, double du, bool record_undo, bool want_cycle);
+  template <bool kRecordUndo, bool kWantCycle>
+  bool relax(int e, int u, double du);
   bool predecessorsLoop(int node, int max_steps);
   // Predecessor of node in the current solution and the owner of the edge from it; -1 when
   // there is none. kFromStart in pred_edge_ stands for the bound t >= t[0] of addNode(owner).

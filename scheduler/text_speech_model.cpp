@@ -86,7 +86,15 @@ std::vector<double> TextSpeechModel::wordStarts(std::string_view text, std::span
 
 void TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::ProsodySpan> prosody,
                                  std::vector<double>& slots, std::vector<double>& starts) {
-  slots.clear();  // per word: seconds from its start to the next word's, at the normal rate
+  auto isRate = [](const markup::ProsodySpan& span) {
+    return span.kind == "rate" && std::isfinite(span.scale) && span.scale > 0.0;
+  };
+  const bool rated = std::any_of(prosody.begin(), prosody.end(), isRate);
+  // Per word, seconds from its start to the next word's at the normal rate: summed straight
+  // into starts, and kept (slots) only when rate spans will rescale them.
+  slots.clear();
+  starts.clear();
+  double t = 0.0;
   const auto* p = reinterpret_cast<const unsigned char*>(text.data());
   const size_t n = text.size();
   size_t i = 0;
@@ -104,33 +112,33 @@ void TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::
     const unsigned char last = p[i - 1];
     if (last == ',' || last == ';' || last == ':') slot += kCommaPause_s;
     else if (last == '.' || last == '!' || last == '?') slot += kSentencePause_s;
-    slots.push_back(slot);
+    starts.push_back(t);
+    t += slot;
+    if (rated) slots.push_back(slot);
   }
+  starts.push_back(t);
+  if (!rated) return;
   const size_t words = slots.size();
   // Rate spans as steps of a running sum of log scales, so that nested spans multiply and the
   // cost stays linear in words + spans however many spans there are (rateOf() per word is not).
   std::vector<double> log_rate_step;
   for (const auto& span : prosody) {
-    if (span.kind != "rate" || !std::isfinite(span.scale) || span.scale <= 0.0) continue;
+    if (!isRate(span)) continue;
     const size_t first = std::min<size_t>(span.first_word, words), end = std::min<size_t>(span.end_word, words);
     if (first >= end) continue;
     if (log_rate_step.empty()) log_rate_step.assign(words + 1, 0.0);
     log_rate_step[first] += std::log(span.scale);
     log_rate_step[end] -= std::log(span.scale);
   }
-  starts.clear();
-  starts.reserve(words + 1);
-  double t = 0.0, log_rate = 0.0;
+  if (log_rate_step.empty()) return;  // no rate span covers a word: the starts stand
+  t = 0.0;
+  double log_rate = 0.0;
   for (size_t k = 0; k < words; ++k) {
-    starts.push_back(t);
-    if (log_rate_step.empty()) {
-      t += slots[k];
-    } else {
-      log_rate += log_rate_step[k];
-      t += slots[k] / std::exp(log_rate);
-    }
+    starts[k] = t;
+    log_rate += log_rate_step[k];
+    t += slots[k] / std::exp(log_rate);
   }
-  starts.push_back(t);
+  starts[words] = t;
 }
 
 void TextSpeechModel::time(const markup::Behavior& speech, SpeechTimes& out) const {
