@@ -29,10 +29,9 @@ void ConstraintGraph::reset() {
 
 int ConstraintGraph::addNodes(int count, int owner) {
   const int first = nodes_;
-  nodes_v_.resize(static_cast<size_t>(nodes_ + count));
-  for (int v = first; v < first + count; ++v) nodes_v_[static_cast<size_t>(v)] = {-1, -1, -1, -1, 0, owner, true, v, 0.0};
+  for (int v = first; v < first + count; ++v) nodes_v_.push_back({-1, -1, -1, -1, 0, owner, true, v, 0.0});
   nodes_ += count;
-  latest_.resize(static_cast<size_t>(nodes_), std::numeric_limits<double>::infinity());
+  latest_.insert(latest_.end(), static_cast<size_t>(count), std::numeric_limits<double>::infinity());
   const size_t words = static_cast<size_t>((nodes_ + 63) >> 6);
   if (pass_.size() < words) {
     pass_.resize(words, 0);
