@@ -296,7 +296,9 @@ void BlockSolver::prepare() {
       auto& order = x_.order;
       order.resize(beh.markers.size());
       std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t c) { return times.marker_s[a] < times.marker_s[c]; });
+      // Markers usually come in time order already.
+      if (!std::is_sorted(times.marker_s.begin(), times.marker_s.end()))
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t c) { return times.marker_s[a] < times.marker_s[c]; });
       x_.keys.push_back("start");
       double prev = 0.0;
       auto speechSegment = [&](double d) {
