@@ -137,24 +137,34 @@ void ConstraintGraph::computeLatest() {
   pass_hi_ = -1;
 }
 
-int ConstraintGraph::find(int node) {
-  // Path halving; offsets are summed along the way.
-  while (nodes_v_[static_cast<size_t>(node)].group != node) {
-    const int parent = nodes_v_[static_cast<size_t>(node)].group;
-    const int grand = nodes_v_[static_cast<size_t>(parent)].group;
-    nodes_v_[static_cast<size_t>(node)].group_off += nodes_v_[static_cast<size_t>(parent)].group_off;
-    nodes_v_[static_cast<size_t>(node)].group = grand;
-    node = parent;
+int ConstraintGraph::find(int node, double& offset) {
+  // The root and node's offset to it, summed up the path; then every node on the path is
+  // hung directly below the root with its own offset to it (full compression), so the next
+  // find from any of them is one step.
+  double sum = 0.0;
+  int root = node;
+  while (nodes_v_[static_cast<size_t>(root)].group != root) {
+    sum += nodes_v_[static_cast<size_t>(root)].group_off;
+    root = nodes_v_[static_cast<size_t>(root)].group;
   }
-  return node;
+  offset = sum;
+  for (int v = node; v != root;) {
+    Node& n = nodes_v_[static_cast<size_t>(v)];
+    const int next = n.group;
+    const double own = n.group_off;
+    n.group = root;
+    n.group_off = sum;
+    sum -= own;
+    v = next;
+  }
+  return root;
 }
 
 void ConstraintGraph::unite(int a, int b, double offset_s) {
-  const int ra = find(a), rb = find(b);
+  double oa = 0.0, ob = 0.0;  // t[a] - t[root a], t[b] - t[root b]
+  const int ra = find(a, oa), rb = find(b, ob);
   if (ra == rb) return;
-  // After find(), a and b hang directly below their roots.
-  const double oa = a == ra ? 0.0 : nodes_v_[static_cast<size_t>(a)].group_off;
-  const double ob = b == rb ? 0.0 : nodes_v_[static_cast<size_t>(b)].group_off;
+  // t[ra] = t[a] - oa = t[b] + offset - oa = t[rb] + ob + offset - oa.
   nodes_v_[static_cast<size_t>(ra)].group = rb;
   nodes_v_[static_cast<size_t>(ra)].group_off = ob + offset_s - oa;
 }
@@ -162,12 +172,9 @@ void ConstraintGraph::unite(int a, int b, double offset_s) {
 bool ConstraintGraph::mayFit(int soft_edge) {
   // Edge soft_edge is b->a with weight offset, for t[a] == t[b] + offset.
   const int a = edges_[static_cast<size_t>(soft_edge)].to, b = edges_[static_cast<size_t>(soft_edge)].from;
-  const int ra = find(a), rb = find(b);
-  if (ra == rb) {
-    const double oa = a == ra ? 0.0 : nodes_v_[static_cast<size_t>(a)].group_off;
-    const double ob = b == rb ? 0.0 : nodes_v_[static_cast<size_t>(b)].group_off;
-    if (std::abs(oa - ob - edges_[static_cast<size_t>(soft_edge)].weight) > kEps) return false;
-  }
+  double oa = 0.0, ob = 0.0;
+  if (find(a, oa) == find(b, ob) && std::abs(oa - ob - edges_[static_cast<size_t>(soft_edge)].weight) > kEps)
+    return false;
   for (int e = soft_edge; e < soft_edge + 2; ++e) {
     const size_t i = static_cast<size_t>(e);
     if (dist_[static_cast<size_t>(edges_[i].from)] + edges_[i].weight > latest_[static_cast<size_t>(edges_[i].to)] + kEps) return false;

@@ -120,7 +120,7 @@ class ConstraintGraph {
   void unlink(std::span<const int> soft_equalities);
   // Rigid groups: points tied by equalities (hard ones and soft ones switched on), as a
   // union-find with each point's offset from its group's root.
-  int find(int node);
+  int find(int node, double& offset);  // the root; offset = t[node] - t[root]
   void unite(int a, int b, double offset_s);  // t[a] == t[b] + offset_s
   bool run(bool record_undo, bool want_cycle);
   // run() compiled per mode: the tests of the two flags leave the relaxation loop.

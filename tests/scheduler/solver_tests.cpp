@@ -137,6 +137,38 @@ TEST_CASE("constraintGraphRulesOutSoftEqualitiesAgainstRigidGroups") {
   CHECK(g.times()[r] == doctest::Approx(1.5));
 }
 
+TEST_CASE("constraintGraphRigidGroupOffsetsHoldThroughDeepUnions") {
+  // Equalities tie a chain of points one root under another, so the first point ends up three
+  // links below its group's root. Its offset must still be taken to the root: a default that
+  // agrees with the chain fits, one that does not is ruled out, and both agree with enable().
+  ConstraintGraph g;
+  const int a = g.addNode(0), b = g.addNode(0), c = g.addNode(0), d = g.addNode(0), e = g.addNode(0);
+  g.addEquality(a, b, 1.0, 0);  // a == b + 1
+  g.addEquality(b, c, 1.0, 0);  // b == c + 1
+  g.addEquality(c, d, 1.0, 0);  // c == d + 1
+  g.addEquality(d, e, 0.5, 0);  // d == e + 0.5: a == e + 3.5
+  const int agrees = g.addSoftEquality(a, e, 3.5, 1);
+  const int disagrees = g.addSoftEquality(a, e, 3.0, 2);
+  const int agrees_again = g.addSoftEquality(b, e, 2.5, 3);
+  REQUIRE(g.solve());
+  CHECK(g.times()[a] == doctest::Approx(3.5));
+  CHECK(g.mayFit(agrees));
+  CHECK_FALSE(g.mayFit(disagrees));
+  CHECK(g.mayFit(agrees_again));  // asked again after the paths were shortened
+  const int on[1] = {agrees};
+  CHECK(g.enable(on));
+  const int off[1] = {disagrees};
+  CHECK_FALSE(g.enable(off));
+  // A new point tied to the deep one: the offsets united with stay right.
+  const int f = g.addNode(0);
+  g.addEquality(f, a, 1.0, 0);  // f == a + 1 == e + 4.5
+  const int f_agrees = g.addSoftEquality(f, e, 4.5, 4);
+  const int f_disagrees = g.addSoftEquality(f, e, 4.0, 5);
+  REQUIRE(g.solve());
+  CHECK(g.mayFit(f_agrees));
+  CHECK_FALSE(g.mayFit(f_disagrees));
+}
+
 TEST_CASE("unconstrainedGestureStartsAtBlockStartWithDefaultPhases") {
   markup::Block b;
   b.behaviors.push_back(behavior("g1", markup::BehaviorType::Gesture, "BEAT"));
