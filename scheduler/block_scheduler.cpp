@@ -826,7 +826,8 @@ bool BlockSolver::run(BlockPlan& out) {
     // with them at once, and only when that fails without them, as the tiers would.
     std::vector<int>& speech = x_.soft;
     speech.clear();
-    for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
+    if (!ctx_.one_default_at_a_time)
+      for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
     const bool speech_on = !speech.empty() && g.solveWith(speech);
     if (!speech_on && !g.solve()) {
       work_ += g.work();
@@ -841,7 +842,15 @@ bool BlockSolver::run(BlockPlan& out) {
                    b_.id);
       return false;
     }
-    addSoft(g, speech_on ? kSpeechTier + 1 : kSpeechTier);
+    if (ctx_.one_default_at_a_time) {
+      for (int tier = 0; tier < kTierCount; ++tier)
+        for (size_t i = 0; i < state_.size(); ++i)
+          if (!state_[i].dropped)
+            for (const Segment& seg : segments(static_cast<int>(i)))
+              if (seg.tier == tier) g.enable(std::span<const int>(&seg.soft_edge, 1));
+    } else {
+      addSoft(g, speech_on ? kSpeechTier + 1 : kSpeechTier);
+    }
     const std::vector<double>& t = g.times();
     if (channelConflicts(t)) {
       work_ += g.work();

@@ -29,6 +29,10 @@ struct BlockContext {
   // Realizer-clock time of a point in another block (cross-block reference); nullopt when
   // the block or point is unknown.
   std::function<std::optional<double>(const markup::SyncRef&)> external;
+  // Tries every phase default alone, in tier, behaviour and phase order, with none of the
+  // shortcuts (speech defaults in the hard solve, tiers at once, mayFit()). That is the
+  // definition of which defaults are kept; tests check the fast path against it.
+  bool one_default_at_a_time = false;
 };
 
 // Fills out (behaviours, syncs, planned_end_s relative to the block start in planned_end_s).

@@ -1,0 +1,195 @@
+// The block scheduler keeps phase defaults by one rule: try each alone, in tier, behaviour and
+// phase order, and keep it when it fits with those kept before it. The fast path (speech
+// defaults in the hard solve, whole tiers at once, defaults ruled out by mayFit()) must reach
+// the same plan; BlockContext::one_default_at_a_time runs the rule itself. Random blocks tie
+// behaviours to markers, to each other (chains of groups, nested three and more deep) and to
+// bare times, feasible and conflicting alike.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scheduler/block_scheduler.h"
+
+using namespace anima;
+
+namespace {
+
+struct Pick {
+  std::mt19937 rng;
+  // Portable: the standard distributions differ between libraries.
+  int below(int n) { return static_cast<int>(rng() % static_cast<uint32_t>(n)); }
+  bool chance(int percent) { return below(100) < percent; }
+};
+
+struct Kind {
+  markup::BehaviorType type;
+  const char* lexeme;
+  std::vector<std::string> points;
+};
+
+const std::vector<Kind>& kinds() {
+  static const std::vector<std::string> gesture = {"start", "ready", "strokeStart", "stroke", "strokeEnd", "relax", "end"};
+  static const std::vector<Kind> k = {
+      {markup::BehaviorType::Gesture, "BEAT", gesture},
+      {markup::BehaviorType::Gesture, "CONDUIT", gesture},
+      {markup::BehaviorType::Head, "NOD", gesture},
+      {markup::BehaviorType::Gaze, "", {"start", "ready", "relax", "end"}},
+      {markup::BehaviorType::FaceLexeme, "RAISE_BROWS", {"start", "attackPeak", "relax", "end"}},
+      {markup::BehaviorType::Posture, "", {"start", "ready", "relax", "end"}},
+      {markup::BehaviorType::Wait, "", {"start", "end"}},
+  };
+  return k;
+}
+
+markup::SyncRef pointOf(const std::string& behavior, const std::string& sync, double offset) {
+  markup::SyncRef r;
+  r.behavior = behavior;
+  r.sync = sync;
+  r.offset_s = offset;
+  return r;
+}
+
+double anOffset(Pick& p) {
+  static const double offsets[] = {0.0, 0.0, 0.0, 0.1, 0.25, -0.1, 0.5, -0.3, 1.0};
+  return offsets[p.below(9)];
+}
+
+markup::Block randomBlock(Pick& p) {
+  markup::Block block;
+  block.id = "bml1";
+  static const char* words[] = {"hello", "world,", "this", "is", "a", "sentence.", "with", "many", "syllables", "ok"};
+  markup::Behavior speech;
+  speech.id = "s1";
+  speech.type = markup::BehaviorType::Speech;
+  const int word_count = 3 + p.below(20);
+  for (int w = 0; w < word_count; ++w) speech.text += std::string(w ? " " : "") + words[p.below(10)];
+  const int marker_count = 1 + p.below(5);
+  for (int m = 0; m < marker_count; ++m) {
+    markup::SpeechMarker marker;
+    marker.id = "tm" + std::to_string(m);
+    marker.word_index = static_cast<uint32_t>(p.below(word_count + 1));
+    speech.markers.push_back(marker);
+  }
+  block.behaviors.push_back(speech);
+  struct Made {
+    std::string id;
+    const Kind* kind;
+  };
+  std::vector<Made> made;
+  const int count = 1 + p.below(7);
+  for (int b = 0; b < count; ++b) {
+    const Kind& kind = kinds()[static_cast<size_t>(p.below(static_cast<int>(kinds().size())))];
+    markup::Behavior beh;
+    beh.id = "b" + std::to_string(b);
+    beh.type = kind.type;
+    beh.lexeme = kind.lexeme;
+    if (kind.type == markup::BehaviorType::Head && p.chance(50)) {
+      markup::Param rep;
+      rep.name = "repetition";
+      rep.number = 1 + p.below(3);
+      rep.numeric = true;
+      rep.text = std::to_string(static_cast<int>(rep.number));
+      beh.params.push_back(rep);
+    }
+    const int bindings = p.below(4);
+    std::vector<std::string> used;
+    for (int k = 0; k < bindings; ++k) {
+      const std::string& own = kind.points[static_cast<size_t>(p.below(static_cast<int>(kind.points.size())))];
+      bool twice = false;
+      for (const auto& u : used) twice = twice || u == own;
+      if (twice) continue;
+      used.push_back(own);
+      markup::SyncRef target;
+      const int where = p.below(10);
+      if (where < 4) {
+        target = pointOf("s1", speech.markers[static_cast<size_t>(p.below(marker_count))].id, anOffset(p));
+      } else if (where < 5) {
+        target = pointOf("s1", p.chance(50) ? "start" : "end", anOffset(p));
+      } else if (where < 8 && !made.empty()) {
+        // Mostly the previous behaviour's end or another of its points: chains of groups.
+        const Made& other = p.chance(70) ? made.back() : made[static_cast<size_t>(p.below(static_cast<int>(made.size())))];
+        const std::string& sync = p.chance(60) ? other.kind->points.back()
+                                               : other.kind->points[static_cast<size_t>(p.below(static_cast<int>(other.kind->points.size())))];
+        target = pointOf(other.id, sync, anOffset(p));
+      } else {
+        target.offset_s = 0.25 * p.below(12);
+      }
+      beh.syncs.push_back({own, target, {}});
+    }
+    made.push_back({beh.id, &kind});
+    block.behaviors.push_back(beh);
+  }
+  if (p.chance(30) && made.size() >= 2) {
+    markup::Constraint c;
+    c.kind = static_cast<markup::ConstraintKind>(p.below(3));
+    c.has_ref = true;
+    c.ref = pointOf(made[0].id, made[0].kind->points.back(), 0.0);
+    const Made& other = made[1 + static_cast<size_t>(p.below(static_cast<int>(made.size()) - 1))];
+    c.terms.push_back(pointOf(other.id, other.kind->points.front(), anOffset(p)));
+    block.constraints.push_back(c);
+  }
+  return block;
+}
+
+struct Result {
+  bool ok = false;
+  scheduler::BlockPlan plan;
+};
+
+Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a_time) {
+  static scheduler::TextSpeechModel speech;
+  static scheduler::Scene scene = scheduler::defaultScene();
+  scheduler::BlockContext ctx;
+  ctx.speech = &speech;
+  ctx.scene = &scene;
+  ctx.file = "random.bml";
+  ctx.one_default_at_a_time = one_at_a_time;
+  Result r;
+  markup::Diagnostics ignored;
+  r.ok = scheduler::scheduleBlock(block, ctx, r.plan, ignored);
+  return r;
+}
+
+}  // namespace
+
+TEST_SUITE("scheduler") {
+
+TEST_CASE("fastPathKeepsTheDefaultsThatTryingEachAloneKeeps") {
+  Pick p{std::mt19937(20261212)};
+  constexpr int n_blocks = 10000;
+  int compared = 0, dropped = 0;
+  for (int n = 0; n < n_blocks; ++n) {
+    auto block = std::make_shared<const markup::Block>(randomBlock(p));
+    const Result fast = schedule(block, false), rule = schedule(block, true);
+    REQUIRE(fast.ok == rule.ok);
+    if (!fast.ok) continue;
+    REQUIRE(fast.plan.behaviors.size() == rule.plan.behaviors.size());
+    REQUIRE(fast.plan.syncs.size() == rule.plan.syncs.size());
+    for (size_t b = 0; b < fast.plan.behaviors.size(); ++b)
+      REQUIRE(fast.plan.behaviors[b].ir_index == rule.plan.behaviors[b].ir_index);
+    bool same = true;
+    for (size_t k = 0; k < fast.plan.syncs.size(); ++k)
+      same = same && fast.plan.syncs[k].key == rule.plan.syncs[k].key &&
+             std::abs(fast.plan.syncs[k].time_s - rule.plan.syncs[k].time_s) < 1e-6;
+    if (!same) {
+      std::string times;
+      for (size_t k = 0; k < fast.plan.syncs.size(); ++k)
+        times += std::string(fast.plan.syncs[k].key) + " " + std::to_string(fast.plan.syncs[k].time_s) + " vs " +
+                 std::to_string(rule.plan.syncs[k].time_s) + "; ";
+      INFO("block " << n << " of the random sequence: " << times);
+      CHECK(same);
+    }
+    ++compared;
+    dropped += fast.plan.behaviors.size() < block->behaviors.size() ? 1 : 0;
+  }
+  // The sequence schedules most blocks, and conflicts drop behaviours in some.
+  CHECK(compared > n_blocks / 2);
+  CHECK(dropped > compared / 20);
+}
+
+}  // TEST_SUITE
