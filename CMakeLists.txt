@@ -104,7 +104,8 @@ if(ANIMA_BENCH)
   target_link_libraries(anima-bench PRIVATE anima_realizer ${ANIMA_PUGIXML} benchmark::benchmark)
   anima_warnings(anima-bench)
   # Instruction counts under callgrind (scripts/instruction_counts.sh).
-  add_executable(anima-bench-loop ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/loop_main.cpp)
+  add_executable(anima-bench-loop ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/loop_main.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/dom_walk.cpp)
   target_link_libraries(anima-bench-loop PRIVATE anima_scheduler anima_markup ${ANIMA_PUGIXML})
   anima_warnings(anima-bench-loop)
 endif()

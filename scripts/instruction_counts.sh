@@ -9,7 +9,7 @@ count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$loop" "$1" "$2" 2>&1 >/dev/null |
     sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
-for mode in pugixml read schedule; do
+for mode in pugixml domwalk read schedule; do
   a=$(count "$mode" 100)
   b=$(count "$mode" 600)
   echo "$mode: $(( (b - a) / 500 )) instructions per block"

@@ -2,7 +2,10 @@
 // under callgrind (scripts/instruction_counts.sh), which are deterministic where times on a
 // shared machine are not. docs/BENCHMARKS.md quotes them.
 //
-//   anima-bench-loop pugixml|read|schedule N
+//   anima-bench-loop pugixml|domwalk|read|schedule N
+//
+// domwalk is pugixml's parse plus the least walk of its DOM into flat views (dom_walk.h): the
+// floor under what read + IR can cost.
 #include <pugixml.hpp>
 
 #include <cstdio>
@@ -11,14 +14,15 @@
 #include <memory>
 #include <string>
 
+#include "bench/loop/dom_walk.h"
 #include "bench/typical_block.h"
 #include "markup/reader.h"
 #include "scheduler/composer.h"
 
 int main(int argc, char** argv) {
-  if (argc != 3 || (std::strcmp(argv[1], "pugixml") != 0 && std::strcmp(argv[1], "read") != 0 &&
-                    std::strcmp(argv[1], "schedule") != 0)) {
-    std::fprintf(stderr, "usage: anima-bench-loop pugixml|read|schedule N\n");
+  if (argc != 3 || (std::strcmp(argv[1], "pugixml") != 0 && std::strcmp(argv[1], "domwalk") != 0 &&
+                    std::strcmp(argv[1], "read") != 0 && std::strcmp(argv[1], "schedule") != 0)) {
+    std::fprintf(stderr, "usage: anima-bench-loop pugixml|domwalk|read|schedule N\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -27,10 +31,16 @@ int main(int argc, char** argv) {
   anima::scheduler::TextSpeechModel speech;
   const anima::scheduler::Scene scene = anima::scheduler::defaultScene();
   pugi::xml_document doc;
+  anima::bench::FlatBlock flat;
   size_t count = 0;
   for (long k = 0; k < n; ++k) {
     if (mode == "pugixml") {
       count += doc.load_buffer(block.data(), block.size(), pugi::parse_default | pugi::parse_ws_pcdata) ? 1 : 0;
+      continue;
+    }
+    if (mode == "domwalk") {
+      doc.load_buffer(block.data(), block.size(), pugi::parse_default | pugi::parse_ws_pcdata);
+      count += anima::bench::walkBlock(doc, flat) > 0 ? 1 : 0;
       continue;
     }
     anima::markup::Diagnostics diags;
