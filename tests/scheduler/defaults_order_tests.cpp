@@ -8,11 +8,15 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "markup/reader.h"
 #include "scheduler/block_scheduler.h"
 
 using namespace anima;
@@ -141,6 +145,19 @@ struct Result {
   scheduler::BlockPlan plan;
 };
 
+// Same kept behaviours, same keys, same times.
+bool samePlan(const Result& a, const Result& b) {
+  if (a.ok != b.ok) return false;
+  if (!a.ok) return true;
+  if (a.plan.behaviors.size() != b.plan.behaviors.size() || a.plan.syncs.size() != b.plan.syncs.size()) return false;
+  for (size_t i = 0; i < a.plan.behaviors.size(); ++i)
+    if (a.plan.behaviors[i].ir_index != b.plan.behaviors[i].ir_index) return false;
+  for (size_t k = 0; k < a.plan.syncs.size(); ++k)
+    if (a.plan.syncs[k].key != b.plan.syncs[k].key || std::abs(a.plan.syncs[k].time_s - b.plan.syncs[k].time_s) >= 1e-6)
+      return false;
+  return true;
+}
+
 Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a_time) {
   static scheduler::TextSpeechModel speech;
   static scheduler::Scene scene = scheduler::defaultScene();
@@ -166,30 +183,39 @@ TEST_CASE("fastPathKeepsTheDefaultsThatTryingEachAloneKeeps") {
   for (int n = 0; n < n_blocks; ++n) {
     auto block = std::make_shared<const markup::Block>(randomBlock(p));
     const Result fast = schedule(block, false), rule = schedule(block, true);
-    REQUIRE(fast.ok == rule.ok);
+    INFO("block " << n << " of the random sequence");
+    REQUIRE(samePlan(fast, rule));
     if (!fast.ok) continue;
-    REQUIRE(fast.plan.behaviors.size() == rule.plan.behaviors.size());
-    REQUIRE(fast.plan.syncs.size() == rule.plan.syncs.size());
-    for (size_t b = 0; b < fast.plan.behaviors.size(); ++b)
-      REQUIRE(fast.plan.behaviors[b].ir_index == rule.plan.behaviors[b].ir_index);
-    bool same = true;
-    for (size_t k = 0; k < fast.plan.syncs.size(); ++k)
-      same = same && fast.plan.syncs[k].key == rule.plan.syncs[k].key &&
-             std::abs(fast.plan.syncs[k].time_s - rule.plan.syncs[k].time_s) < 1e-6;
-    if (!same) {
-      std::string times;
-      for (size_t k = 0; k < fast.plan.syncs.size(); ++k)
-        times += std::string(fast.plan.syncs[k].key) + " " + std::to_string(fast.plan.syncs[k].time_s) + " vs " +
-                 std::to_string(rule.plan.syncs[k].time_s) + "; ";
-      INFO("block " << n << " of the random sequence: " << times);
-      CHECK(same);
-    }
     ++compared;
     dropped += fast.plan.behaviors.size() < block->behaviors.size() ? 1 : 0;
   }
   // The sequence schedules most blocks, and conflicts drop behaviours in some.
   CHECK(compared > n_blocks / 2);
   CHECK(dropped > compared / 20);
+}
+
+TEST_CASE("fastPathKeepsTheDefaultsThatTryingEachAloneKeepsInTheTestDocuments") {
+  // Every block of every BML document in tests/data (cross-block references left unresolved,
+  // the same way in both runs).
+  int blocks = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(ANIMA_TEST_DATA)) {
+    const auto ext = entry.path().extension();
+    if (!entry.is_regular_file() || (ext != ".bml" && ext != ".xml")) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    markup::Diagnostics ignored;
+    markup::ReadOptions options;
+    options.file = entry.path().string();
+    markup::Document doc = markup::readDocument(bytes.str(), options, ignored);
+    for (auto& b : doc.blocks) {
+      auto block = std::make_shared<const markup::Block>(std::move(b));
+      INFO(entry.path().string() << " block " << block->id);
+      CHECK(samePlan(schedule(block, false), schedule(block, true)));
+      ++blocks;
+    }
+  }
+  CHECK(blocks > 100);
 }
 
 }  // TEST_SUITE
