@@ -3,7 +3,14 @@
 // makes its words last 1/r as long, as SSML 1.1 §3.2.4 `prosody rate` describes a relative rate).
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "scheduler/speech_timing.h"
 
@@ -21,11 +28,18 @@ constexpr std::array<uint8_t, 256> kClasses = [] {
   for (unsigned char c : {'a', 'e', 'i', 'o', 'u', 'y'}) t[c] = t[c - 32] = kLetter | kVowel;
   return t;
 }();
-bool isSpace(unsigned char c) { return (kClasses[c] & kSpace) != 0; }
 // Only for the letters kept by SyllableCounter (0 = none yet).
 bool isVowel(char c) { return (kClasses[static_cast<unsigned char>(c)] & kVowel) != 0; }
 
 }  // namespace
+
+// A word's syllables from its counts and last three letters (lower case, most recent first).
+int syllableCount(int letters, int digits, int groups, char last, char second, char third) {
+  if (letters == 0) return digits > 0 ? std::max(1, (digits * 3 + 1) / 2) : 0;
+  // Silent final e ("come", "abode"), but not "-le" after a consonant ("humble").
+  if (letters > 2 && last == 'e' && !isVowel(second) && !(second == 'l' && !isVowel(third))) --groups;
+  return std::max(1, groups) + (digits * 3 + 1) / 2;
+}
 
 // Syllables of one word fed a character at a time: letters only, lower-cased on the fly, no
 // allocation. wordStarts() feeds it while it splits the text, so a speech is read once.
@@ -47,19 +61,87 @@ class SyllableCounter {
     last_ = c;
     ++letters_;
   }
-  int count() const {
-    if (letters_ == 0) return digits_ > 0 ? std::max(1, (digits_ * 3 + 1) / 2) : 0;
-    int groups = groups_;
-    // Silent final e ("come", "abode"), but not "-le" after a consonant ("humble").
-    if (letters_ > 2 && last_ == 'e' && !isVowel(second_) && !(second_ == 'l' && !isVowel(third_))) --groups;
-    return std::max(1, groups) + (digits_ * 3 + 1) / 2;
-  }
+  int count() const { return syllableCount(letters_, digits_, groups_, last_, second_, third_); }
 
  private:
   char last_ = 0, second_ = 0, third_ = 0;  // the last three letters, most recent first
   int letters_ = 0, digits_ = 0, groups_ = 0;
   bool in_vowel_ = false;
 };
+
+namespace {
+
+// 64 characters of a text as one bit each per class. Past the end of the text, spaces.
+struct Window {
+  uint64_t space = 0, letter = 0, vowel = 0, digit = 0;
+};
+
+Window classify(const unsigned char* p, size_t avail) {
+  unsigned char padded[64];
+  if (avail < 64) {
+    std::memset(padded, ' ', sizeof padded);
+    std::memcpy(padded, p, avail);
+    p = padded;
+  }
+  Window w;
+#if defined(__SSE2__)
+  const __m128i x20 = _mm_set1_epi8(0x20), a1 = _mm_set1_epi8('a' - 1), z1 = _mm_set1_epi8('z' + 1);
+  const __m128i d0 = _mm_set1_epi8('0' - 1), d9 = _mm_set1_epi8('9' + 1), sp = _mm_set1_epi8(' ');
+  const __m128i c8 = _mm_set1_epi8(8), c14 = _mm_set1_epi8(14);
+  for (int k = 0; k < 4; ++k) {
+    const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * k));
+    // Signed compares: bytes from 0x80 up are negative and in no class, as in kClasses; only
+    // 'A'-'Z' and 'a'-'z' land in 'a'-'z' once 0x20 is set.
+    const __m128i lower = _mm_or_si128(c, x20);
+    const __m128i letter = _mm_and_si128(_mm_cmpgt_epi8(lower, a1), _mm_cmpgt_epi8(z1, lower));
+    __m128i vowel = _mm_cmpeq_epi8(lower, _mm_set1_epi8('a'));
+    for (char v : {'e', 'i', 'o', 'u', 'y'}) vowel = _mm_or_si128(vowel, _mm_cmpeq_epi8(lower, _mm_set1_epi8(v)));
+    const __m128i digit = _mm_and_si128(_mm_cmpgt_epi8(c, d0), _mm_cmpgt_epi8(d9, c));
+    const __m128i space =
+        _mm_or_si128(_mm_cmpeq_epi8(c, sp), _mm_and_si128(_mm_cmpgt_epi8(c, c8), _mm_cmpgt_epi8(c14, c)));
+    const int at = 16 * k;
+    w.letter |= uint64_t{static_cast<uint16_t>(_mm_movemask_epi8(letter))} << at;
+    w.vowel |= uint64_t{static_cast<uint16_t>(_mm_movemask_epi8(vowel))} << at;
+    w.digit |= uint64_t{static_cast<uint16_t>(_mm_movemask_epi8(digit))} << at;
+    w.space |= uint64_t{static_cast<uint16_t>(_mm_movemask_epi8(space))} << at;
+  }
+#else
+  for (int i = 0; i < 64; ++i) {
+    const uint8_t cls = kClasses[p[i]];
+    w.space |= uint64_t{(cls & kSpace) != 0} << i;
+    w.letter |= uint64_t{(cls & kLetter) != 0} << i;
+    w.vowel |= uint64_t{(cls & kVowel) != 0} << i;
+    w.digit |= uint64_t{(cls & kDigit) != 0} << i;
+  }
+#endif
+  return w;
+}
+
+// Syllables of the word at bits [s, e) of a window over p. When its letters are one run
+// (what is not a letter only before or after them: "(hello", "world,"), from the window's
+// bits: vowel groups start at a vowel after a non-vowel, and no non-letter splits a group.
+// Otherwise ("don't", "e.g.": non-letters leave the vowel state alone) a character at a time.
+int wordSyllables(const unsigned char* p, const Window& w, int s, int e) {
+  const uint64_t word = (e == 64 ? ~uint64_t{0} : (uint64_t{1} << e) - 1) & (~uint64_t{0} << s);
+  const uint64_t letters = w.letter & word;
+  const int digits = std::popcount(w.digit & word);
+  if (letters == 0) return syllableCount(0, digits, 0, 0, 0, 0);
+  const int first = std::countr_zero(letters), last = 63 - std::countl_zero(letters);
+  const uint64_t run = letters >> first;
+  if ((run & (run + 1)) != 0) {
+    SyllableCounter counter;
+    for (int i = s; i < e; ++i) counter.feed(p[i]);
+    return counter.count();
+  }
+  // Bit s - 1 is a space (or before the text): no vowel shifts in at the word's start.
+  const int groups = std::popcount(w.vowel & ~(w.vowel << 1) & word);
+  const int count = last - first + 1;
+  auto lowerAt = [&](int i) { return static_cast<char>(p[i] | 0x20); };
+  return syllableCount(count, digits, groups, lowerAt(last), count > 1 ? lowerAt(last - 1) : 0,
+                       count > 2 ? lowerAt(last - 2) : 0);
+}
+
+}  // namespace
 
 int TextSpeechModel::syllables(std::string_view word) {
   SyllableCounter counter;
@@ -97,24 +179,36 @@ void TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::
   double t = 0.0;
   const auto* p = reinterpret_cast<const unsigned char*>(text.data());
   const size_t n = text.size();
-  size_t i = 0;
-  while (i < n) {
-    while (i < n && isSpace(p[i])) ++i;
-    if (i >= n) break;
-    SyllableCounter counter;
-    for (; i < n; ++i) {
-      const uint8_t cls = kClasses[p[i]];
-      if (cls & kSpace) break;
-      counter.feed(p[i], cls);
-    }
-    int syl = counter.count();
+  auto addWord = [&](int syl, unsigned char last) {
     double slot = syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
-    const unsigned char last = p[i - 1];
     if (last == ',' || last == ';' || last == ':') slot += kCommaPause_s;
     else if (last == '.' || last == '!' || last == '?') slot += kSentencePause_s;
     starts.push_back(t);
     t += slot;
     if (rated) slots.push_back(slot);
+  };
+  // 64 characters at a time; a word that runs past a window is read a character at a time,
+  // and the next window starts after it.
+  for (size_t base = 0; base < n;) {
+    const Window w = classify(p + base, n - base);
+    uint64_t words = ~w.space;
+    size_t next = base + 64;
+    while (words != 0) {
+      const int s = std::countr_zero(words);
+      const uint64_t spaces_after = w.space & (~uint64_t{0} << s);
+      if (spaces_after == 0) {  // the word goes on past the window
+        size_t i = base + static_cast<size_t>(s);
+        SyllableCounter counter;
+        for (; i < n && !(kClasses[p[i]] & kSpace); ++i) counter.feed(p[i]);
+        addWord(counter.count(), p[i - 1]);
+        next = i;
+        break;
+      }
+      const int e = std::countr_zero(spaces_after);
+      addWord(wordSyllables(p + base, w, s, e), p[base + static_cast<size_t>(e) - 1]);
+      words &= ~uint64_t{0} << e;
+    }
+    base = next;
   }
   starts.push_back(t);
   if (!rated) return;

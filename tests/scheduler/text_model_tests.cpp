@@ -3,8 +3,10 @@
 // kinds leave timing alone.
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -153,6 +155,48 @@ TEST_CASE("textModelManyOverlappingRateSpansAgreeWithRateOf") {
   }
   const auto slow = TextSpeechModel::wordStarts(big, per_word);
   CHECK(slow.back() == doctest::Approx(TextSpeechModel::wordStarts(big).back() * 2.0));
+}
+
+TEST_CASE("textModelWordStartsAgreeWithSyllablesWordByWord") {
+  // wordStarts() reads 64 characters at a time; syllables() one word a character at a time.
+  // On random texts of every character class (spaces of all kinds, letters of both cases,
+  // digits, apostrophes, hyphens, punctuation, bytes past ASCII), with words of up to 150
+  // characters that cross the 64-character windows anywhere, both must give the same times.
+  std::mt19937 rng(1212);
+  const std::string alphabet = "aeiouyAEIOUYbcdlmnrstBCDLMNRST0123456789'-.,;:!?()\xc3\xa9 \t\n\r\v\f";
+  for (int n = 0; n < 3000; ++n) {
+    std::string text;
+    const int words = static_cast<int>(rng() % 30);
+    for (int w = 0; w < words; ++w) {
+      const int len = rng() % 10 == 0 ? 40 + static_cast<int>(rng() % 110) : 1 + static_cast<int>(rng() % 12);
+      // Half the words are letters only, maybe with punctuation before or after: one run of
+      // letters. The others mix every class.
+      const bool plain = rng() % 2 == 0;
+      if (plain && rng() % 5 == 0) text += '(';
+      for (int c = 0; c < len; ++c) text += alphabet[rng() % (plain ? 24 : alphabet.size())];
+      if (plain && rng() % 3 == 0) text += ".,;:!?"[rng() % 6];
+      text += rng() % 4 == 0 ? "\t " : " ";
+    }
+    // The oracle: words split at spaces, each timed from syllables() and its last character.
+    std::vector<double> expected{0.0};
+    size_t i = 0;
+    while (i < text.size()) {
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (i >= text.size()) break;
+      const size_t first = i;
+      while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      const int syl = TextSpeechModel::syllables(std::string_view(text).substr(first, i - first));
+      double slot = syl * TextSpeechModel::kSyllable_s + (syl > 0 ? TextSpeechModel::kWordGap_s : 0.0);
+      const char last = text[i - 1];
+      if (last == ',' || last == ';' || last == ':') slot += TextSpeechModel::kCommaPause_s;
+      else if (last == '.' || last == '!' || last == '?') slot += TextSpeechModel::kSentencePause_s;
+      expected.push_back(expected.back() + slot);
+    }
+    const auto starts = TextSpeechModel::wordStarts(text);
+    CAPTURE(text);
+    REQUIRE(starts.size() == expected.size());
+    for (size_t k = 0; k < starts.size(); ++k) CHECK(starts[k] == expected[k]);
+  }
 }
 
 }  // TEST_SUITE
