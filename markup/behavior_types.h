@@ -34,6 +34,9 @@ std::optional<BehaviorType> behaviorTypeFromName(std::string_view name);
 
 // Default sync points of the type, in their required order (start first, end last).
 std::span<const std::string_view> defaultSyncPoints(BehaviorType type);
+// Whether sync is among defaultSyncPoints(type), without a pass over them: readers ask this for
+// every sync attribute and every reference they resolve.
+bool hasDefaultSyncPoint(BehaviorType type, std::string_view sync);
 
 // The *Shift family changes the rest state and persists after end.
 bool isPersistent(BehaviorType type);

@@ -122,6 +122,13 @@ std::string draftFaceLexeme(pugi::xml_node el) {
   return {};
 }
 
+// Behavior::param, comparing as sameName does (no memcmp call for a short name).
+const Param* findParam(const Behavior& beh, std::string_view name) {
+  for (const Param& p : beh.params)
+    if (sameName(p.name, name)) return &p;
+  return nullptr;
+}
+
 // The parameter named name, added when the behaviour has none yet.
 Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
@@ -203,7 +210,7 @@ void readPostureChildren(pugi::xml_node el, Behavior& beh) {
   for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     std::string_view local = localName(c.name());
-    if (local == "stance" && !beh.param("stance")) {
+    if (local == "stance" && !findParam(beh, "stance")) {
       setParam(beh, "stance", toUpper(trimmed(c.attribute("type").value())), std::nullopt);
     } else if (local == "pose") {
       pugi::xml_attribute part = c.attribute("part");
@@ -222,12 +229,6 @@ void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
       setParam(beh, "amount", trimmed(c.attribute("amount").value()), *a);
     return;
   }
-}
-
-bool isSyncPointOf(BehaviorType type, std::string_view sync) {
-  for (std::string_view s : defaultSyncPoints(type))
-    if (sameName(s, sync)) return true;
-  return false;
 }
 
 }  // namespace
@@ -344,18 +345,20 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   bool ok = true;
   // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
+  const AttributeEntry* audio_ref = nullptr;  // a speech's first ref=
   for (const AttributeEntry& entry : attrs.all()) {
     const std::string_view name = entry.name();
     if (is(name, "id") || is(name, "xmlns")) continue;
-    // Computed here for every attribute: a sync binding holds it.
-    const SourcePos apos = ctx.src.posOfName(name.data(), el);
+    // The attribute's position, computed only where it is kept (a sync binding) or reported.
+    const auto apos = [&] { return ctx.src.posOfName(name.data(), el); };
     // Prefixed names (custom attributes) are recognised after the names below, none of which
     // has a prefix, so that the common case scans no name for ':'.
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
+      const SourcePos spos = apos();
       if (sync != name)
-        ctx.rewrite(Rewrite::SnakeCaseSync, apos, std::string(name) + "= read as " + std::string(sync) + "=");
-      if (!isSyncPointOf(beh.type, sync)) {
-        ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+        ctx.rewrite(Rewrite::SnakeCaseSync, spos, std::string(name) + "= read as " + std::string(sync) + "=");
+      if (!hasDefaultSyncPoint(beh.type, sync)) {
+        ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, spos,
                     "<" + std::string(behaviorTypeName(beh.type)) + "> has no sync point " + std::string(sync) +
                         "; attribute ignored", beh.id);
         ctx.out.items().back().code = "UNKNOWN_SYNC_POINT";
@@ -363,8 +366,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       SyncBinding& binding = beh.syncs.emplace_back();
       binding.sync = sync;
-      binding.pos = apos;
-      if (!readSyncRefValue(ctx, entry.value, apos, beh.id, binding.ref, beh.id)) {
+      binding.pos = spos;
+      if (!readSyncRefValue(ctx, entry.value, spos, beh.id, binding.ref, beh.id)) {
         beh.syncs.pop_back();
         ok = false;
         continue;
@@ -376,7 +379,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       assignUpper(beh.lexeme, normalisedView(entry.value, scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
         beh.lexeme += "_" + draft_type;
-        ctx.rewrite(Rewrite::TypeToLexeme, apos, "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
+        ctx.rewrite(Rewrite::TypeToLexeme, apos(), "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
       }
       continue;
     }
@@ -384,10 +387,13 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       ok = readParam(ctx, *spec, el, entry, beh) && ok;
       continue;
     }
-    if (beh.type == BehaviorType::Speech && (is(name, "ref") || is(name, "text") || is(name, "type"))) continue;
+    if (beh.type == BehaviorType::Speech && (is(name, "ref") || is(name, "text") || is(name, "type"))) {
+      if (!audio_ref && is(name, "ref")) audio_ref = &entry;
+      continue;
+    }
     if (localName(name).size() != name.size()) {
       if (name.starts_with("xmlns:") || name.starts_with("xml:")) continue;
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
                   "custom attribute " + std::string(name) + " is not supported; ignored", beh.id);
       continue;
     }
@@ -398,20 +404,20 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
         if (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Head) {
           if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && el.attribute("lexeme")) continue;
           if (!el.attribute("lexeme") && !(beh.type == BehaviorType::Head && el.attribute("rotation"))) beh.lexeme = upper;
-          ctx.rewrite(Rewrite::TypeToLexeme, apos, "type= read as lexeme=");
+          ctx.rewrite(Rewrite::TypeToLexeme, apos(), "type= read as lexeme=");
         } else if (beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) {
-          ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
+          ctx.rewrite(Rewrite::GazeModality, apos(), "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
         } else if (beh.type == BehaviorType::FaceLexeme && local == "face") {
           beh.lexeme = draftFaceLexeme(el);
-          ctx.rewrite(Rewrite::FaceLexeme, apos, "<face type=EYEBROWS|MOUTH|EYELIDS> read as <faceLexeme>");
+          ctx.rewrite(Rewrite::FaceLexeme, apos(), "<face type=EYEBROWS|MOUTH|EYELIDS> read as <faceLexeme>");
         } else if (beh.type != BehaviorType::Pointing && beh.type != BehaviorType::FaceFacs) {
-          ctx.rewrite(Rewrite::IgnoredAttributes, apos, "draft attribute type= on <" + std::string(local) + "> has no BML 1.0 equivalent; ignored");
+          ctx.rewrite(Rewrite::IgnoredAttributes, apos(), "draft attribute type= on <" + std::string(local) + "> has no BML 1.0 equivalent; ignored");
         }
         continue;
       }
       if (name == "hand" && (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Pointing)) {
         setParam(beh, "mode", handToMode(upper), std::nullopt);
-        ctx.rewrite(Rewrite::HandToMode, apos, "hand=LEFT|RIGHT|BOTH read as mode=LEFT_HAND|RIGHT_HAND|BOTH_HANDS");
+        ctx.rewrite(Rewrite::HandToMode, apos(), "hand=LEFT|RIGHT|BOTH read as mode=LEFT_HAND|RIGHT_HAND|BOTH_HANDS");
         continue;
       }
       if (beh.type == BehaviorType::Head && (name == "action" || name == "rotation")) {
@@ -419,47 +425,47 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
         // (yaw) a shake, about Z (roll) a tilt.
         if (name == "rotation" && !el.attribute("lexeme"))
           beh.lexeme = upper == "X" ? "NOD" : upper == "Y" ? "SHAKE" : upper == "Z" ? "TILT" : upper;
-        ctx.rewrite(Rewrite::HeadRotation, apos, "<head action=\"ROTATION\" rotation=X> read as <head lexeme=X>");
+        ctx.rewrite(Rewrite::HeadRotation, apos(), "<head action=\"ROTATION\" rotation=X> read as <head lexeme=X>");
         continue;
       }
       if (name == "repeats" && beh.type == BehaviorType::Head) {
-        ctx.rewrite(Rewrite::Repeats, apos, "repeats= read as repetition=");
+        ctx.rewrite(Rewrite::Repeats, apos(), "repeats= read as repetition=");
         ok = readParam(ctx, kHeadParams[0], el, entry, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) &&
           (name == "modality" || name == "offsetangle" || name == "offsetdirection")) {
-        ctx.rewrite(Rewrite::GazeModality, apos, "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
+        ctx.rewrite(Rewrite::GazeModality, apos(), "gaze type/modality/offsetangle/offsetdirection read as influence/offsetAngle/offsetDirection");
         if (name == "modality") setParam(beh, "influence", modalityToInfluence(upper), std::nullopt);
         else ok = readParam(ctx, kGazeParams[name == "offsetangle" ? 2 : 3], el, entry, beh) && ok;
         continue;
       }
       if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && name == "stance") {
         setParam(beh, "stance", upper, std::nullopt);
-        ctx.rewrite(Rewrite::PostureStance, apos, "posture stance= read as <stance type>");
+        ctx.rewrite(Rewrite::PostureStance, apos(), "posture stance= read as <stance type>");
         continue;
       }
       if (beh.type == BehaviorType::FaceLexeme && local == "face" && (name == "side" || name == "au")) continue;
       if (isIgnoredDraftAttribute(name)) {
-        ctx.rewrite(Rewrite::IgnoredAttributes, apos, "draft attributes with no BML 1.0 equivalent are ignored (first: " + std::string(name) + "=)");
+        ctx.rewrite(Rewrite::IgnoredAttributes, apos(), "draft attributes with no BML 1.0 equivalent are ignored (first: " + std::string(name) + "=)");
         continue;
       }
     }
-    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos,
+    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
                 "unknown attribute " + std::string(name) + " on <" + std::string(local) + ">; ignored", beh.id);
     ctx.out.items().back().code = "UNKNOWN_ATTRIBUTE";
   }
 
-  if (beh.type == BehaviorType::Speech) ok = ok && readSpeechContent(ctx, el, beh);
+  if (beh.type == BehaviorType::Speech) ok = ok && readSpeechContent(ctx, el, audio_ref, beh);
   if (beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) readPostureChildren(el, beh);
   if (beh.type == BehaviorType::Face && beh.lexeme.empty()) readFaceLexemeChild(el, beh);
 
   if (ok) {
     const char* missing = nullptr;
     if (hasLexeme(beh.type) && beh.lexeme.empty()) missing = "lexeme";
-    else if (needsTarget(beh.type) && (!beh.param("target") || beh.param("target")->text.empty())) missing = "target";
-    else if (beh.type == BehaviorType::FaceFacs && !beh.param("au")) missing = "au";
-    else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !beh.param("stance"))
+    else if (needsTarget(beh.type) && (!findParam(beh, "target") || findParam(beh, "target")->text.empty())) missing = "target";
+    else if (beh.type == BehaviorType::FaceFacs && !findParam(beh, "au")) missing = "au";
+    else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !findParam(beh, "stance"))
       missing = "<stance type>";
     if (missing) {
       if (beh.type == BehaviorType::FaceLexeme && local == "face") {
@@ -479,9 +485,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     list.pop_back();
     return true;
   }
-  for (const ParamSpec& spec : specs)
-    if (!spec.fallback.empty() && !beh.param(spec.name))
-      setParam(beh, spec.name, std::string(spec.fallback), spec.fallback_number);
+  for (const ParamSpec& spec : specs) {
+    if (spec.fallback.empty() || findParam(beh, spec.name)) continue;
+    Param& p = beh.params.emplace_back();  // absent, so appended as paramSlot would
+    p.name.assign(spec.name);
+    p.text.assign(spec.fallback);
+    p.numeric = spec.fallback_number.has_value();
+    p.number = spec.fallback_number.value_or(0.0);
+  }
   return true;
 }
 

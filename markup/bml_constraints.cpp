@@ -32,6 +32,12 @@ bool readPoint(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr, Syn
 
 enum class Resolution : uint8_t { Ok, External, UnknownBehavior, UnknownSync, DroppedTarget };
 
+// sameName, trying the last byte first: the ids and markers of a block often share a prefix
+// ("g1", "g2"; "tm1", "tm2") and differ at the end.
+bool sameId(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && (a.empty() || a.back() == b.back()) && sameName(a, b);
+}
+
 struct Resolver {
   const Block& block;
   const BlockState& state;
@@ -52,7 +58,7 @@ struct Resolver {
   size_t find(std::string_view behavior) const {
     if (index.empty()) {
       for (size_t i = 0; i < block.behaviors.size(); ++i)
-        if (sameName(block.behaviors[i].id, behavior)) return i;
+        if (sameId(block.behaviors[i].id, behavior)) return i;
       return std::string_view::npos;
     }
     auto it = std::lower_bound(index.begin(), index.end(), behavior,
@@ -70,15 +76,13 @@ struct Resolver {
     }
     out_target = found;
     const Behavior& target = block.behaviors[found];
-    if (ref.iteration > 0) {
-      bool has_stroke = false;
-      for (std::string_view s : defaultSyncPoints(target.type)) has_stroke = has_stroke || s == "stroke";
-      return has_stroke && ref.iteration < target.number("repetition", 1) ? Resolution::Ok : Resolution::UnknownSync;
-    }
-    for (std::string_view s : defaultSyncPoints(target.type))
-      if (sameName(s, ref.sync)) return Resolution::Ok;
+    if (ref.iteration > 0)
+      return hasDefaultSyncPoint(target.type, "stroke") && ref.iteration < target.number("repetition", 1)
+                 ? Resolution::Ok
+                 : Resolution::UnknownSync;
+    if (hasDefaultSyncPoint(target.type, ref.sync)) return Resolution::Ok;
     for (const SpeechMarker& m : target.markers)
-      if (sameName(m.id, ref.sync)) return Resolution::Ok;
+      if (sameId(m.id, ref.sync)) return Resolution::Ok;
     return Resolution::UnknownSync;
   }
 };

@@ -21,7 +21,9 @@
 // - Something inside <required> dropped: the block fails with IMPOSSIBLE_TO_SCHEDULE at `<bml`.
 #include <algorithm>
 #include <cstring>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "markup/detail/bml_context.h"
 #include "markup/detail/readers.h"
@@ -115,18 +117,53 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
                 "custom behaviour " + what + " is not supported; skipped with its content", id);
 }
 
+// The element children of a node, gathered in one pass over its children (text between them
+// included), so that they can be counted for a reserve and then read without that pass again.
+class ElementChildren {
+ public:
+  explicit ElementChildren(pugi::xml_node parent) {
+    for (pugi::xml_node c = parent.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element) push(c);
+  }
+  ElementChildren(const ElementChildren&) = delete;
+  ElementChildren& operator=(const ElementChildren&) = delete;
+  std::span<const pugi::xml_node> nodes() const {
+    return heap_.empty() ? std::span<const pugi::xml_node>(inline_.nodes, count_) : std::span<const pugi::xml_node>(heap_);
+  }
+
+ private:
+  void push(pugi::xml_node node) {
+    if (count_ < kInline) {
+      new (&inline_.nodes[count_++]) pugi::xml_node(node);  // a trivial copy into raw storage
+      return;
+    }
+    if (heap_.empty()) heap_.assign(inline_.nodes, inline_.nodes + kInline);
+    heap_.push_back(node);
+  }
+  static constexpr size_t kInline = 64;
+  // Raw storage: pugi::xml_node's default constructor is an out-of-line call, not worth 64
+  // of per block.
+  union Inline {
+    Inline() {}
+    pugi::xml_node nodes[kInline];
+  } inline_;
+  size_t count_ = 0;
+  std::vector<pugi::xml_node> heap_;  // all of them, once there are more than kInline
+};
+
 // Children of <bml> or <required>; <required> nests at most kMaxDepth deep (XmlSource::load).
 // A block holds at most this many elements (behaviours, constraints): enough for any conversation,
 // and it keeps memory and scheduling time bounded whatever the input (DESIGN.md, Hostile input).
 constexpr size_t kMaxBlockElements = 50000;
 
-void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
+void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, const ElementChildren& children,
+                  bool required) {
   // The default namespace in scope for the children, looked up once rather than per child.
-  const std::string_view parent_ns = namespaceOfPrefix(parent, {});
+  const std::string_view parent_ns =
+      parent == ctx.unprefixed_root ? ctx.root_default_ns : namespaceOfPrefix(parent, {});
   // Whether an unprefixed child without its own xmlns= (nearly every child) is a BML element.
   int plain_child_is_bml = -1;  // unknown until the first such child
-  for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
-    if (child.type() != pugi::node_element) continue;
+  for (const pugi::xml_node child : children.nodes()) {
     if (state.capped) return;
     if (++state.elements > kMaxBlockElements) {
       state.capped = true;
@@ -150,7 +187,7 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
     if (!bml) {
       reportSkipped(ctx, state, child, false);
     } else if (is(local, "required")) {
-      readChildren(ctx, state, child, true);
+      readChildren(ctx, state, child, ElementChildren(child), true);
     } else if (is(local, "constraint")) {
       readConstraintElement(ctx, state, child, required);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
@@ -180,8 +217,8 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
     ctx.block_id = id;
     ctx.note("GENERATED_ID", block.pos, "<bml> block has no id; using generated id \"" + id + "\"");
   }
-  block.id = id;
   ctx.block_id = id;
+  block.id = std::move(id);
 
   pugi::xml_attribute composition;
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
@@ -210,11 +247,10 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   ctx.character = block.character;
   if (composition) block.composition = readComposition(ctx, el, composition);
 
-  size_t children = 0;
-  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) children += c.type() == pugi::node_element;
-  block.behaviors.reserve(std::min(children, kMaxBlockElements));
+  const ElementChildren children(el);
+  block.behaviors.reserve(std::min(children.nodes().size(), kMaxBlockElements));
   BlockState state(block);
-  readChildren(ctx, state, el, false);
+  readChildren(ctx, state, el, children, false);
   if (!resolveBlockReferences(ctx, state)) doc.blocks.pop_back();
 }
 
@@ -293,6 +329,10 @@ void readBml(const XmlSource& source, const ReadOptions& options, Document& out_
   BmlContext ctx{source, options, out};
   pugi::xml_node root = source.root();
   std::string_view root_ns = namespaceOf(root);
+  if (prefixOf(root.name()).empty()) {
+    ctx.unprefixed_root = root;
+    ctx.root_default_ns = root_ns;
+  }
   if (localName(root.name()) == "act") {
     ctx.dialect = BmlDialect::SmartBody;
     ctx.rewrite(Rewrite::Namespace, source.pos(root), "SmartBody <act> wrapper: its <bml> blocks read as BML 1.0");

@@ -7,6 +7,10 @@
 #include <optional>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "markup/detail/bml_context.h"
 
 namespace anima::markup::detail {
@@ -39,7 +43,38 @@ struct TextCollector {
     const char* p = piece.data();
     const char* const end = p + piece.size();
     auto isText = [](char c) { return static_cast<unsigned char>(c) > ' ' || !isXmlSpace(c); };
+    const char* scalar_until = p;  // sixteen bytes that failed the test below go byte by byte
     while (p < end) {
+#if defined(__SSE2__)
+      // Sixteen bytes that come out as they go in (words between single spaces, ending in a
+      // word) are copied as they are, their words counted from a mask.
+      if (p >= scalar_until && end - p >= 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const auto other = static_cast<unsigned>(_mm_movemask_epi8(
+            _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('\t')), _mm_cmpeq_epi8(v, _mm_set1_epi8('\n'))),
+                         _mm_cmpeq_epi8(v, _mm_set1_epi8('\r')))));
+        const auto spaces = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(' '))));
+        // A leading space is one only after a word; a leading word after white space gets its
+        // pending space first.
+        if (other == 0 && (spaces & (spaces >> 1)) == 0 && (spaces & 0x8000u) == 0 && (!(spaces & 1u) || inside)) {
+          const unsigned text_bytes = ~spaces & 0xFFFFu;
+          unsigned starts = text_bytes & ~((text_bytes << 1) | (inside ? 1u : 0u)) & 0xFFFFu;
+          if (space && !inside) *w++ = ' ';
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(w), v);
+          w += 16;
+          p += 16;
+          // Bits set in starts, without popcnt (not in baseline x86-64).
+          starts = starts - ((starts >> 1) & 0x5555u);
+          starts = (starts & 0x3333u) + ((starts >> 2) & 0x3333u);
+          starts = (starts + (starts >> 4)) & 0x0F0Fu;
+          count += (starts + (starts >> 8)) & 0x1Fu;
+          inside = true;
+          space = false;
+          continue;
+        }
+        scalar_until = p + 16;
+      }
+#endif
       if (!isText(*p)) {
         space = w != begin;
         inside = false;
@@ -87,15 +122,23 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
       if (is_mark && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
         ctx.rewrite(Rewrite::SsmlMark, ctx.src.posOfElement(n, qname), "<mark name> markers read as <sync id> (a leading \"speechId:\" is stripped)");
       if (is(local, "sync") || is_tm || is_mark) {
-        // The first id= (name= on <mark>) and the first time=, in one pass.
-        pugi::xml_attribute id_attr, time_attr;
+        // The first id= (name= on <mark>) and the first time=, in one pass. Their values (and
+        // the time's name, for its position), not handles: a null handle is a call to make.
+        const char* id_value = nullptr;
+        const char* time_value = nullptr;
+        const char* time_name = nullptr;
         const std::string_view id_name = is_mark ? "name" : "id";
         for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
-          const std::string_view name = a.name();
-          if (!id_attr && sameName(name, id_name)) id_attr = a;
-          else if (!time_attr && is(name, "time")) time_attr = a;
+          const char* const aname = a.name();
+          const std::string_view name = aname;
+          if (!id_value && sameName(name, id_name)) {
+            id_value = a.value();
+          } else if (!time_value && is(name, "time")) {
+            time_value = a.value();
+            time_name = aname;
+          }
         }
-        const std::string_view raw = id_attr.value();  // lives as long as the source
+        const std::string_view raw = id_value ? id_value : "";  // lives as long as the source
         std::string scratch;
         std::string_view id = normalisedView(raw, scratch);
         if (is_mark) {
@@ -114,11 +157,11 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
           m.id = id;
           m.word_index = tc.words;
           m.pos = ctx.src.posOfElement(n, qname);
-          if (time_attr) {
-            std::optional<double> v = parseNumber(time_attr.value());
+          if (time_value) {
+            std::optional<double> v = parseNumber(time_value);
             if (!v || *v < 0 || *v > 1.0e6) {
-              ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.pos(n, time_attr),
-                        "marker time=\"" + normaliseSpace(time_attr.value()) + "\" is not a time in seconds; behaviour dropped", beh.id);
+              ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(time_name, n),
+                        "marker time=\"" + normaliseSpace(time_value) + "\" is not a time in seconds; behaviour dropped", beh.id);
               beh.markers.pop_back();
               return false;
             }
@@ -177,22 +220,21 @@ SpeechChildren speechChildren(pugi::xml_node el) {
   return out;
 }
 
-void checkAudio(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
-  pugi::xml_attribute ref = el.attribute("ref");
+void checkAudio(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& beh) {
   if (!ref) return;
-  beh.audio_ref = normaliseSpace(ref.value());
+  beh.audio_ref = normaliseSpace(ref->value);
   if (beh.audio_ref.empty()) return;
   std::error_code ec;
   std::filesystem::path path(beh.audio_ref);
   if (path.is_relative() && !ctx.options.base_dir.empty()) path = std::filesystem::path(ctx.options.base_dir) / path;
   if (!std::filesystem::exists(path, ec))
-    ctx.note("AUDIO_NOT_FOUND", ctx.src.pos(el, ref),
+    ctx.note("AUDIO_NOT_FOUND", ctx.src.posOfName(ref->name_data, el),
              "audio file \"" + beh.audio_ref + "\" not found; the speech is synthesised from its text", beh.id);
 }
 
 }  // namespace
 
-bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
+bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& beh) {
   TextCollector tc;
   const SpeechChildren children = speechChildren(el);
   const pugi::xml_node text_el = children.text;
@@ -218,7 +260,7 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& beh) {
     return false;
   }
   beh.text = tc.finish();
-  checkAudio(ctx, el, beh);
+  checkAudio(ctx, el, ref, beh);
   return true;
 }
 

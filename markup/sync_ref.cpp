@@ -98,9 +98,20 @@ bool parseSimple(std::string_view s, SyncRef& out) {
 }  // namespace
 
 bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
-  if (!text.empty() && isIdChar(text.front()) && !(text.front() >= '0' && text.front() <= '9') &&
-      parseSimple(text, out))
-    return true;
+  if (!text.empty() && isIdChar(text.front())) {
+    if (!(text.front() >= '0' && text.front() <= '9')) {
+      if (parseSimple(text, out)) return true;
+    } else if (std::optional<double> bare = detail::parseNumber(text); bare && std::fabs(*bare) <= kMaxSyncOffset_s) {
+      // A bare offset from the block start, as the general path below reads it (parseNumber
+      // trims as trim does), without resetting out through a temporary.
+      out.block.clear();
+      out.behavior.clear();
+      out.sync.clear();
+      out.iteration = 0;
+      out.offset_s = *bare;
+      return true;
+    }
+  }
   SourcePos pos = out.pos;
   out = SyncRef{};
   out.pos = pos;

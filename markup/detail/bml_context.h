@@ -4,6 +4,7 @@
 
 #include <bitset>
 #include <forward_list>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -65,6 +66,11 @@ struct BmlContext {
   BmlDialect dialect = BmlDialect::Bml10;
   std::bitset<static_cast<size_t>(Rewrite::Count)> reported;
 
+  // The root's default namespace when the root has no prefix (readBml looks it up anyway), so
+  // that reading the children of a root <bml> does not look it up again.
+  pugi::xml_node unprefixed_root;
+  std::string_view root_default_ns;
+
   // The block being read.
   std::string block_id;
   std::string character;
@@ -98,9 +104,10 @@ struct BmlContext {
 class IdSet {
  public:
   bool contains(std::string_view id) const {
-    if (!hashed_.empty()) return hashed_.count(id) != 0;
+    if (hashed_) return hashed_->count(id) != 0;
+    const uint32_t key = keyOf(id);
     for (size_t i = 0; i < inline_count_; ++i)
-      if (sameName(inline_[i], id)) return true;
+      if (keys_[i] == key && sameName(inline_[i], id)) return true;
     for (std::string_view v : views_)
       if (sameName(v, id)) return true;
     return false;
@@ -127,24 +134,37 @@ class IdSet {
  private:
   static constexpr size_t kInline = 8;
   static constexpr size_t kLinear = 24;
+  // Length and three bytes: ids of a block nearly always differ in it, so the inline ids are
+  // told apart by one integer compare each.
+  static uint32_t keyOf(std::string_view id) {
+    const size_t n = id.size();
+    if (n == 0) return 0;
+    return static_cast<uint32_t>(n & 0xFF) | static_cast<uint32_t>(static_cast<unsigned char>(id[0])) << 8 |
+           static_cast<uint32_t>(static_cast<unsigned char>(id[n - 1])) << 16 |
+           static_cast<uint32_t>(static_cast<unsigned char>(id[n / 2])) << 24;
+  }
   void add(std::string_view id) {
     if (inline_count_ < kInline) {
+      keys_[inline_count_] = keyOf(id);
       inline_[inline_count_++] = id;
       return;
     }
     views_.push_back(id);
-    if (!hashed_.empty()) {
-      hashed_.insert(id);
+    if (hashed_) {
+      hashed_->insert(id);
     } else if (kInline + views_.size() > kLinear) {
-      hashed_.reserve((kInline + views_.size()) * 2);
-      hashed_.insert(inline_, inline_ + kInline);
-      hashed_.insert(views_.begin(), views_.end());
+      hashed_ = std::make_unique<std::unordered_set<std::string_view>>();
+      hashed_->reserve((kInline + views_.size()) * 2);
+      hashed_->insert(inline_, inline_ + kInline);
+      hashed_->insert(views_.begin(), views_.end());
     }
   }
   std::string_view inline_[kInline];
+  uint32_t keys_[kInline];  // keyOf(inline_[i])
   size_t inline_count_ = 0;
   std::vector<std::string_view> views_;  // after the first kInline
-  std::unordered_set<std::string_view> hashed_;
+  // Made only for a set that grows past kLinear: a block has several sets, nearly all small.
+  std::unique_ptr<std::unordered_set<std::string_view>> hashed_;
   std::forward_list<std::string> owned_;
 };
 
@@ -213,8 +233,8 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
 
 // bml_speech.cpp
 // Fills text, markers and audio_ref of a speech behaviour. Returns false (diagnosed) when the
-// speech cannot be read.
-bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& out_beh);
+// speech cannot be read. ref: the element's first ref= (pre-1.0 audio), null when it has none.
+bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& out_beh);
 
 // bml_constraints.cpp
 void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required);

@@ -46,6 +46,17 @@ size_t LineIndex::scanBytes(size_t i, size_t stop, Scan& scan) {
   return std::string_view::npos;
 }
 
+void LineIndex::Starts::grow() {
+  if (data_ == inline_) {
+    heap_.resize(std::max(bytes_ / 32 + 2, 2 * kInline));
+    std::copy(inline_, inline_ + size_, heap_.begin());
+  } else {
+    heap_.resize(2 * heap_.size());
+  }
+  data_ = heap_.data();
+  capacity_ = heap_.size();
+}
+
 LineIndex::Scan LineIndex::build(std::string_view text) {
   text_ = text;
   hint_ = 0;
@@ -61,28 +72,67 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   // a chunk with anything else goes byte by byte.
   const char* p = text.data();
   const __m128i zero = _mm_setzero_si128(), lt = _mm_set1_epi8('<'), nl = _mm_set1_epi8('\n');
-  // '<' are counted per byte lane (at most 255 chunks between flushes; no popcnt in baseline x86-64).
+  // '<' are counted per byte lane (at most 255 between flushes; no popcnt in baseline x86-64).
   __m128i lanes = zero;
   size_t angle_brackets = 0;
-  unsigned chunks = 0;
+  unsigned chunks = 0;  // the most any lane may have counted since the last flush
   auto flush = [&] {
     const __m128i sums = _mm_sad_epu8(lanes, zero);
     angle_brackets += static_cast<size_t>(_mm_cvtsi128_si32(sums)) + static_cast<size_t>(_mm_extract_epi16(sums, 4));
     lanes = zero;
     chunks = 0;
   };
-  while (i + 16 <= n) {
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
-    if (_mm_movemask_epi8(_mm_or_si128(v, _mm_cmpeq_epi8(v, zero))) != 0) {  // a byte >= 0x80 or a NUL
-      i = scanBytes(i, i + 16, scan);
-      if (i == std::string_view::npos) break;
-      continue;
+  // Sixty-four bytes per step while they are all good: one test for four chunks and one
+  // newline mask, so the loop's own cost is paid once per four chunks. Sixty-four bytes with a
+  // bad byte (and the last few bytes) go sixteen at a time.
+  for (;;) {
+    while (i + 64 <= n) {
+      const auto* q = reinterpret_cast<const __m128i*>(p + i);
+      const __m128i v0 = _mm_loadu_si128(q), v1 = _mm_loadu_si128(q + 1), v2 = _mm_loadu_si128(q + 2),
+                    v3 = _mm_loadu_si128(q + 3);
+      const __m128i high = _mm_or_si128(_mm_or_si128(v0, v1), _mm_or_si128(v2, v3));
+      const __m128i low = _mm_min_epu8(_mm_min_epu8(v0, v1), _mm_min_epu8(v2, v3));
+      if (_mm_movemask_epi8(_mm_or_si128(high, _mm_cmpeq_epi8(low, zero))) != 0) break;  // a byte >= 0x80 or a NUL
+      if (chunks > 255 - 4) flush();
+      chunks += 4;
+      lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v0, lt)), _mm_cmpeq_epi8(v1, lt));
+      lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v2, lt)), _mm_cmpeq_epi8(v3, lt));
+      auto lines = static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v0, nl)))) |
+                   static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v1, nl)))) << 16 |
+                   static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v2, nl)))) << 32 |
+                   static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v3, nl)))) << 48;
+      for (; lines != 0; lines &= lines - 1) starts_.push_back(i + static_cast<size_t>(std::countr_zero(lines)) + 1);
+      i += 64;
     }
-    lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(v, lt));
-    if (++chunks == 255) flush();
-    for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))); lines != 0; lines &= lines - 1)
-      starts_.push_back(i + static_cast<size_t>(std::countr_zero(lines)) + 1);
-    i += 16;
+    const size_t stop = i + 64 <= n ? i + 64 : n;
+    while (i + 16 <= stop) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
+      if (_mm_movemask_epi8(_mm_or_si128(v, _mm_cmpeq_epi8(v, zero))) != 0) {  // a byte >= 0x80 or a NUL
+        i = scanBytes(i, i + 16, scan);
+        if (i == std::string_view::npos) break;
+        continue;
+      }
+      if (chunks == 255) flush();
+      ++chunks;
+      lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(v, lt));
+      for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))); lines != 0; lines &= lines - 1)
+        starts_.push_back(i + static_cast<size_t>(std::countr_zero(lines)) + 1);
+      i += 16;
+    }
+    if (i == std::string_view::npos || i + 64 > n) break;
+  }
+  // The last few bytes as the sixteen that end the text, those before i masked off.
+  if (i != std::string_view::npos && i < n && n >= 16) {
+    const size_t base = n - 16;
+    const unsigned keep = (0xFFFFu << (i - base)) & 0xFFFFu;
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + base));
+    if ((static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(v, _mm_cmpeq_epi8(v, zero)))) & keep) == 0) {
+      for (auto lts = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, lt))) & keep; lts != 0; lts &= lts - 1)
+        ++angle_brackets;
+      for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))) & keep; lines != 0; lines &= lines - 1)
+        starts_.push_back(base + static_cast<size_t>(std::countr_zero(lines)) + 1);
+      i = n;
+    }
   }
   flush();
   scan.angle_brackets += angle_brackets;

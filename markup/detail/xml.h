@@ -74,27 +74,22 @@ class LineIndex {
       heap_.clear();
       data_ = inline_;
       size_ = 0;
+      capacity_ = kInline;
       bytes_ = bytes;
     }
+    // A store and an increment: the scan calls this for every line.
     void push_back(size_t offset) {
-      if (data_ == inline_ && size_ < kInline) {
-        inline_[size_++] = offset;
-        return;
-      }
-      if (data_ == inline_) {
-        heap_.reserve(std::max(bytes_ / 32 + 2, 2 * kInline));
-        heap_.assign(inline_, inline_ + size_);
-      }
-      heap_.push_back(offset);
-      data_ = heap_.data();
-      size_ = heap_.size();
+      if (size_ == capacity_) grow();
+      data_[size_++] = offset;
     }
 
    private:
+    void grow();
     static constexpr size_t kInline = 64;
     size_t inline_[kInline];
-    const size_t* data_ = inline_;
+    size_t* data_ = inline_;
     size_t size_ = 0;
+    size_t capacity_ = kInline;
     size_t bytes_ = 0;
     std::vector<size_t> heap_;
   };
@@ -179,9 +174,12 @@ struct SplitName {
   std::string_view local;  // qualified without "prefix:"
 };
 inline SplitName splitName(const char* name) {
-  size_t n = 0, local = 0;
-  for (; name[n] != 0; ++n)
-    if (name[n] == ':' && local == 0) local = n + 1;
+  // Up to the first ':' (nearly always the end), then on to the end: one test per byte each.
+  size_t n = 0;
+  while (name[n] != 0 && name[n] != ':') ++n;
+  if (name[n] == 0) return {std::string_view(name, n), std::string_view(name, n)};
+  const size_t local = ++n;
+  while (name[n] != 0) ++n;
   return {std::string_view(name, n), std::string_view(name + local, n - local)};
 }
 

@@ -167,6 +167,60 @@ TEST_CASE("speechTextIsNormalisedAndItsWordsCountedAsTheDefinitionsSay") {
   }
 }
 
+TEST_CASE("longSpeechTextsOfSingleSpacedWordsAreNormalisedAndCountedAsShortOnesAre") {
+  // Sixteen bytes of single-spaced words are copied whole (bml_speech.cpp): long texts of
+  // them, with a run of other white space, a leading or trailing space or a marker now and
+  // then, so that chunks start and end on every kind of byte.
+  const std::string words[] = {"a", "to", "the", "word", "doctor,", "gentlemen", "yourselves", "caf\xC3\xA9"};
+  const std::string rare[] = {"  ", "\t", "\n      ", " \n", "\r\n"};
+  uint64_t state = 0x2545F4914F6CDD1Dull;
+  auto next = [&](uint64_t n) {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<size_t>(state % n);
+  };
+  for (int k = 0; k < 200; ++k) {
+    std::string xml, plain;
+    std::vector<uint32_t> expected;
+    int markers = 0;
+    if (next(4) == 0) plain += " ", xml += " ";
+    const size_t count = 1 + next(120);
+    for (size_t w = 0; w < count; ++w) {
+      const std::string piece = words[next(8)] + (next(10) == 0 ? rare[next(5)] : std::string(" "));
+      size_t cut = next(6) == 0 ? next(piece.size() + 1) : piece.size();  // a marker inside, maybe
+      while (cut < piece.size() && (static_cast<unsigned char>(piece[cut]) & 0xC0) == 0x80) ++cut;  // not inside é
+      for (size_t part = 0; part < 2; ++part) {
+        const std::string text = part == 0 ? piece.substr(0, cut) : piece.substr(cut);
+        plain += text;
+        xml += text;
+        if (part == 0 && cut < piece.size()) {
+          uint32_t begun = 0;
+          bool inside = false;
+          for (char c : plain) {
+            const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+            if (!space && !inside) ++begun;
+            inside = !space;
+          }
+          expected.push_back(begun);
+          xml += "<sync id=\"m" + std::to_string(markers++) + "\"/>";
+        }
+      }
+    }
+    CAPTURE(xml);
+    Read r = read(kOpen + "<speech id=\"s1\"><text>" + xml + "</text></speech>\n</bml>\n");
+    REQUIRE(r.doc.blocks.size() == 1);
+    REQUIRE(r.doc.blocks[0].behaviors.size() == 1);
+    const Behavior& s = r.doc.blocks[0].behaviors[0];
+    std::string eol;  // pugixml reads \r\n as \n (parse_eol)
+    for (size_t i = 0; i < plain.size(); ++i)
+      if (!(plain[i] == '\r' && i + 1 < plain.size() && plain[i + 1] == '\n')) eol += plain[i];
+    CHECK(s.text == detail::normaliseSpace(eol));
+    REQUIRE(s.markers.size() == expected.size());
+    for (size_t m = 0; m < expected.size(); ++m) CHECK(s.markers[m].word_index == expected[m]);
+  }
+}
+
 TEST_CASE("everyBehaviourElementNameMapsToItsTypeAndNoOtherNameDoes") {
   for (int i = 0; i < kBehaviorTypeCount; ++i) {
     const auto type = static_cast<BehaviorType>(i);
