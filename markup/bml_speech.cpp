@@ -1,6 +1,7 @@
 // Speech content (bml-1.0.md §5, §8, §12): <text> with <sync id> markers, the SSML description
 // level (<speak> with <mark name>), and the pre-1.0 forms (text=, raw text, <tm id time>, ref=).
 #include <algorithm>
+#include <bit>
 #include <climits>
 #include <cstring>
 #include <filesystem>
@@ -43,26 +44,28 @@ struct TextCollector {
     const char* p = piece.data();
     const char* const end = p + piece.size();
     auto isText = [](char c) { return static_cast<unsigned char>(c) > ' ' || !isXmlSpace(c); };
-    const char* scalar_until = p;  // sixteen bytes that failed the test below go byte by byte
     while (p < end) {
 #if defined(__SSE2__)
-      // Sixteen bytes that come out as they go in (words between single spaces, ending in a
-      // word) are copied as they are, their words counted from a mask.
-      if (p >= scalar_until && end - p >= 16) {
+      // As many of the next sixteen bytes as come out as they go in (words between single
+      // spaces, ending in a word) are copied at once, their words counted from a mask.
+      if (end - p >= 16) {
         const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
         const auto other = static_cast<unsigned>(_mm_movemask_epi8(
             _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('\t')), _mm_cmpeq_epi8(v, _mm_set1_epi8('\n'))),
                          _mm_cmpeq_epi8(v, _mm_set1_epi8('\r')))));
         const auto spaces = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(' '))));
-        // A leading space is one only after a word; a leading word after white space gets its
-        // pending space first.
-        if (other == 0 && (spaces & (spaces >> 1)) == 0 && (spaces & 0x8000u) == 0 && (!(spaces & 1u) || inside)) {
-          const unsigned text_bytes = ~spaces & 0xFFFFu;
-          unsigned starts = text_bytes & ~((text_bytes << 1) | (inside ? 1u : 0u)) & 0xFFFFu;
-          if (space && !inside) *w++ = ' ';
-          _mm_storeu_si128(reinterpret_cast<__m128i*>(w), v);
-          w += 16;
-          p += 16;
+        // The first byte that is not copied as it is: other white space, a space before a
+        // space, or a leading space that follows no word.
+        const unsigned stop = other | (spaces & (spaces >> 1)) | (inside ? 0u : spaces & 1u);
+        auto k = static_cast<unsigned>(std::countr_zero(stop | 0x10000u));
+        if (k > 0 && ((spaces >> (k - 1)) & 1u) != 0) --k;  // a space is copied only before a word
+        if (k > 0) {
+          const unsigned text_bytes = ~spaces & ((1u << k) - 1);
+          unsigned starts = text_bytes & ~((text_bytes << 1) | (inside ? 1u : 0u));
+          if (space) *w++ = ' ';  // pending only after white space, so before a word starting here
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(w), v);  // room: the text grows by at most one byte
+          w += k;
+          p += k;
           // Bits set in starts, without popcnt (not in baseline x86-64).
           starts = starts - ((starts >> 1) & 0x5555u);
           starts = (starts & 0x3333u) + ((starts >> 2) & 0x3333u);
@@ -72,13 +75,13 @@ struct TextCollector {
           space = false;
           continue;
         }
-        scalar_until = p + 16;
       }
 #endif
       if (!isText(*p)) {
         space = w != begin;
         inside = false;
-        ++p;
+        do ++p;
+        while (p < end && !isText(*p));
         continue;
       }
       if (!inside) {

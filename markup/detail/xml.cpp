@@ -22,6 +22,7 @@ size_t LineIndex::scanBytes(size_t i, size_t stop, Scan& scan) {
     }
     if (c < 0x80) {
       scan.angle_brackets += c == '<';
+      scan.amp_or_cr = scan.amp_or_cr || c == '&' || c == '\r';
       if (c == '\n') starts_.push_back(i + 1);
       ++i;
       continue;
@@ -68,10 +69,13 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   const size_t n = text.size();
   size_t i = 0;
 #if defined(__SSE2__)
-  // Sixteen bytes at a time while they are ASCII without NUL (nearly every chunk of markup);
-  // a chunk with anything else goes byte by byte.
+  // Whole vectors while the bytes are ASCII without NUL (nearly every chunk of markup); a chunk
+  // with anything else goes byte by byte.
   const char* p = text.data();
   const __m128i zero = _mm_setzero_si128(), lt = _mm_set1_epi8('<'), nl = _mm_set1_epi8('\n');
+  const __m128i amp = _mm_set1_epi8('&'), cr = _mm_set1_epi8('\r');
+  auto special = [&](__m128i v) { return _mm_or_si128(_mm_cmpeq_epi8(v, amp), _mm_cmpeq_epi8(v, cr)); };
+  __m128i specials = zero;  // lanes that have seen a '&' or a '\r'
   // '<' are counted per byte lane (at most 255 between flushes; no popcnt in baseline x86-64).
   __m128i lanes = zero;
   size_t angle_brackets = 0;
@@ -93,6 +97,8 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
       const __m128i high = _mm_or_si128(_mm_or_si128(v0, v1), _mm_or_si128(v2, v3));
       const __m128i low = _mm_min_epu8(_mm_min_epu8(v0, v1), _mm_min_epu8(v2, v3));
       if (_mm_movemask_epi8(_mm_or_si128(high, _mm_cmpeq_epi8(low, zero))) != 0) break;  // a byte >= 0x80 or a NUL
+      specials = _mm_or_si128(specials, _mm_or_si128(_mm_or_si128(special(v0), special(v1)),
+                                                     _mm_or_si128(special(v2), special(v3))));
       if (chunks > 255 - 4) flush();
       chunks += 4;
       lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v0, lt)), _mm_cmpeq_epi8(v1, lt));
@@ -112,6 +118,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
         if (i == std::string_view::npos) break;
         continue;
       }
+      specials = _mm_or_si128(specials, special(v));
       if (chunks == 255) flush();
       ++chunks;
       lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(v, lt));
@@ -119,7 +126,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
         starts_.push_back(i + static_cast<size_t>(std::countr_zero(lines)) + 1);
       i += 16;
     }
-    if (i == std::string_view::npos || i + 64 > n) break;
+    if (i == std::string_view::npos || i + 16 > n) break;  // a bad byte, or fewer than 16 bytes left
   }
   // The last few bytes as the sixteen that end the text, those before i masked off.
   if (i != std::string_view::npos && i < n && n >= 16) {
@@ -127,6 +134,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
     const unsigned keep = (0xFFFFu << (i - base)) & 0xFFFFu;
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + base));
     if ((static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(v, _mm_cmpeq_epi8(v, zero)))) & keep) == 0) {
+      scan.amp_or_cr = scan.amp_or_cr || (static_cast<unsigned>(_mm_movemask_epi8(special(v))) & keep) != 0;
       for (auto lts = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, lt))) & keep; lts != 0; lts &= lts - 1)
         ++angle_brackets;
       for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))) & keep; lines != 0; lines &= lines - 1)
@@ -136,6 +144,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   }
   flush();
   scan.angle_brackets += angle_brackets;
+  scan.amp_or_cr = scan.amp_or_cr || _mm_movemask_epi8(specials) != 0;
 #endif
   if (i < n) scanBytes(i, n, scan);  // the tail, unless a bad byte stopped the scan (i is npos)
   if (scan.bad != std::string_view::npos) ascii_ = false;  // its column is counted in code points
@@ -190,9 +199,10 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
   }
   if (buffer_size_ > 0) std::memcpy(buffer_, bytes.data(), buffer_size_);
   // parse_ws_pcdata keeps the spaces between speech markers; readers skip whitespace-only text.
-  // No parse_doctype: a DOCTYPE is skipped, never expanded.
-  unsigned options = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_eol |
-                     pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
+  // No parse_doctype: a DOCTYPE is skipped, never expanded. parse_escapes and parse_eol only
+  // act on a '&' or a '\r': a text with neither is parsed the same without them, and faster.
+  unsigned options = pugi::parse_cdata | pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
+  if (scan.amp_or_cr) options |= pugi::parse_escapes | pugi::parse_eol;
   pugi::xml_parse_result result =
       doc_.load_buffer_inplace(buffer_, buffer_size_, options, pugi::encoding_utf8);
   if (!result) {

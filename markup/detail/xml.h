@@ -31,6 +31,9 @@ class LineIndex {
     size_t bad = std::string_view::npos;  // offset of the first NUL byte or invalid UTF-8 sequence
     bool nul = false;                     // the byte at bad is a NUL
     size_t angle_brackets = 0;            // '<' before bad (all of them when the text is valid)
+    // A '&' or a '\r' before bad: without either, pugixml's parse_escapes and parse_eol would
+    // change nothing, and it parses faster without them.
+    bool amp_or_cr = false;
   };
   // Indexes text in the same pass that validates it: the text is scanned once, stopping at the
   // first bad byte (whose position can still be asked for).

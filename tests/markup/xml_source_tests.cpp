@@ -1,6 +1,6 @@
 // The document scan under every reader (markup/detail/xml.cpp): NUL and UTF-8 checks, the depth
-// limit and line:column positions, checked against their plain definitions wherever a bad byte
-// or a marker falls relative to the scan's 16-byte chunks.
+// limit, line:column positions and the '&' / '\r' that decide pugixml's options, checked against
+// their plain definitions wherever a bad byte or a marker falls relative to the scan's chunks.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -131,6 +131,34 @@ TEST_CASE("theDepthLimitCountsNestingNotElements") {
   CHECK(deep.items()[0].message == "document nested deeper than 256 elements");
   CHECK(deep.items()[0].pos.line == 257);
   CHECK(deep.items()[0].pos.column == 1);
+}
+
+TEST_CASE("anEntityOrCarriageReturnIsDecodedWhereverItFallsInTheScan") {
+  // The scan picks parse_escapes and parse_eol only for a text with a '&' or a '\r': one of
+  // them anywhere (the 64- and 16-byte steps, the masked tail, after a non-ASCII chunk) is
+  // still decoded. characterId is kept as written, so it shows both; the unknown attribute on
+  // the next line shows that the lines there are still counted.
+  for (const bool utf8_before : {false, true}) {
+    for (size_t pad = 0; pad < 140; ++pad) {
+      for (const bool cr : {false, true}) {
+        const std::string fill = std::string(utf8_before ? "caf\xC3\xA9" : "") + std::string(pad, 'x');
+        std::string text = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b\" characterId=\"" + fill +
+                           (cr ? "a\r\nb" : "a&amp;b") + "\"\n ";
+        const size_t unknown = text.size();
+        text += "u=\"1\"/>";
+        Diagnostics diags;
+        ReadOptions options;
+        options.file = "scan.bml";
+        const anima::markup::Document doc = anima::markup::readDocument(text, options, diags);
+        CAPTURE(text);
+        REQUIRE(doc.blocks.size() == 1);
+        CHECK(doc.blocks[0].character == fill + (cr ? "a b" : "a&b"));
+        REQUIRE(diags.size() == 1);
+        CHECK(diags.items()[0].code == "UNKNOWN_ATTRIBUTE");
+        CHECK(diags.items()[0].pos == expectedPos(text, unknown));
+      }
+    }
+  }
 }
 
 }  // TEST_SUITE
