@@ -149,7 +149,7 @@ void setParam(Behavior& beh, std::string_view name, std::string_view text, std::
 // The attribute's position is computed only for a diagnostic.
 bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const AttributeEntry& attr, Behavior& beh) {
   std::string scratch;
-  const std::string_view text = normalisedView(attr.value, scratch);
+  const std::string_view text = normalisedView(attr.value(), scratch);
   switch (spec.kind) {
     case Kind::Text: setParam(beh, spec.name, text, std::nullopt); return true;
     case Kind::Enum: {
@@ -301,7 +301,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   beh.pos = ctx.src.posOfElement(el, local.data());  // the '<' is found stepping back over any prefix
   beh.required = required;
 
-  std::string_view raw_id = attrs.id ? attrs.id : "";  // lives as long as the source
+  const std::string_view raw_id = attrs.id.data() ? attrs.id : "";  // lives as long as the source
   {
     std::string scratch;
     beh.id = normalisedView(raw_id, scratch);
@@ -367,7 +367,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       SyncBinding& binding = beh.syncs.emplace_back();
       binding.sync = sync;
       binding.pos = spos;
-      if (!readSyncRefValue(ctx, entry.value, spos, beh.id, binding.ref, beh.id)) {
+      if (!readSyncRefValue(ctx, entry.value(), spos, beh.id, binding.ref, beh.id)) {
         beh.syncs.pop_back();
         ok = false;
         continue;
@@ -376,7 +376,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     }
     if (is(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
       std::string scratch;
-      assignUpper(beh.lexeme, normalisedView(entry.value, scratch));
+      assignUpper(beh.lexeme, normalisedView(entry.value(), scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
         beh.lexeme += "_" + draft_type;
         ctx.rewrite(Rewrite::TypeToLexeme, apos(), "SmartBody <gesture lexeme=L type=T> read as lexeme L_T");
@@ -399,7 +399,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     }
     if (ctx.legacy()) {
       // Draft 1.0, Vienna, Greta and SmartBody spellings.
-      std::string upper = toUpper(trimmed(entry.value));
+      std::string upper = toUpper(trimmed(entry.value()));
       if (name == "type") {
         if (beh.type == BehaviorType::Gesture || beh.type == BehaviorType::Head) {
           if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && el.attribute("lexeme")) continue;

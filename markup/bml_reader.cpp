@@ -266,15 +266,15 @@ bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_vi
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = a.name();
-    const AttributeEntry entry{name.data(), name.size(), a.value()};
+    const std::string_view name = shortString(a.name()), value = shortString(a.value());
+    const AttributeEntry entry{name.data(), name.size(), value.data(), value.size()};
     out.add(entry);
     switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value;
+        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value_data;
         break;
       case 'i':
-        if (!out.id && is(name, "id")) out.id = entry.value;
+        if (!out.id.data() && is(name, "id")) out.id = value;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax

@@ -225,7 +225,7 @@ SpeechChildren speechChildren(pugi::xml_node el) {
 
 void checkAudio(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& beh) {
   if (!ref) return;
-  beh.audio_ref = normaliseSpace(ref->value);
+  beh.audio_ref = normaliseSpace(ref->value());
   if (beh.audio_ref.empty()) return;
   std::error_code ec;
   std::filesystem::path path(beh.audio_ref);

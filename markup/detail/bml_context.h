@@ -189,12 +189,14 @@ struct BlockState {
 struct AttributeEntry {
   const char* name_data;  // in the parsed buffer
   size_t name_size;
-  const char* value;  // NUL-terminated, in the parsed buffer
+  const char* value_data;  // NUL-terminated, in the parsed buffer
+  size_t value_size;
   std::string_view name() const { return {name_data, name_size}; }
+  std::string_view value() const { return {value_data, value_size}; }
 };
 struct ElementAttributes {
   const char* xmlns = nullptr;  // value of the first xmlns=, or null when there is none
-  const char* id = nullptr;     // value of the first id=, or null when there is none
+  std::string_view id;          // value of the first id=; data() is null when there is none
   size_t sync_like = 0;         // attributes that may be sync points (an upper bound, for reserve)
 
   // Every attribute in document order.

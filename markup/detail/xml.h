@@ -186,6 +186,20 @@ inline SplitName splitName(const char* name) {
   return {std::string_view(name, n), std::string_view(name + local, n - local)};
 }
 
+// A name or value of a few bytes, measured by a loop: strlen's setup costs more than the bytes.
+// Two bytes a step, which also keeps the compiler from turning the loop back into strlen.
+inline std::string_view shortString(const char* s) {
+  size_t n = 0;
+  for (;; n += 2) {
+    if (s[n] == 0) break;
+    if (s[n + 1] == 0) {
+      ++n;
+      break;
+    }
+  }
+  return {s, n};
+}
+
 // Local name without prefix. Names are short: a loop beats memchr.
 inline std::string_view localName(std::string_view qualified) {
   for (size_t i = 0; i < qualified.size(); ++i)
