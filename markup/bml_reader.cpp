@@ -222,7 +222,7 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
 
   pugi::xml_attribute composition;
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    std::string_view name = a.name();
+    const std::string_view name = shortString(a.name());
     if (name == "xmlns" || name.starts_with("xmlns:") || name == "id") continue;
     if (name == "characterId") {
       block.character = a.value();

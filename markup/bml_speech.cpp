@@ -133,7 +133,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         const std::string_view id_name = is_mark ? "name" : "id";
         for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
           const char* const aname = a.name();
-          const std::string_view name = aname;
+          const std::string_view name = shortString(aname);
           if (!id_value && sameName(name, id_name)) {
             id_value = a.value();
           } else if (!time_value && is(name, "time")) {
@@ -141,7 +141,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
             time_name = aname;
           }
         }
-        const std::string_view raw = id_value ? id_value : "";  // lives as long as the source
+        const std::string_view raw = id_value ? shortString(id_value) : "";  // lives as long as the source
         std::string scratch;
         std::string_view id = normalisedView(raw, scratch);
         if (is_mark) {

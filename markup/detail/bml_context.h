@@ -107,7 +107,7 @@ class IdSet {
     if (hashed_) return hashed_->count(id) != 0;
     const uint32_t key = keyOf(id);
     for (size_t i = 0; i < inline_count_; ++i)
-      if (keys_[i] == key && sameName(inline_[i], id)) return true;
+      if (keys_[i] == key && sameName(inline_[i].view(), id)) return true;
     for (std::string_view v : views_)
       if (sameName(v, id)) return true;
     return false;
@@ -146,7 +146,7 @@ class IdSet {
   void add(std::string_view id) {
     if (inline_count_ < kInline) {
       keys_[inline_count_] = keyOf(id);
-      inline_[inline_count_++] = id;
+      inline_[inline_count_++] = {id.data(), id.size()};
       return;
     }
     views_.push_back(id);
@@ -155,11 +155,17 @@ class IdSet {
     } else if (kInline + views_.size() > kLinear) {
       hashed_ = std::make_unique<std::unordered_set<std::string_view>>();
       hashed_->reserve((kInline + views_.size()) * 2);
-      hashed_->insert(inline_, inline_ + kInline);
+      for (const View& v : inline_) hashed_->insert(v.view());
       hashed_->insert(views_.begin(), views_.end());
     }
   }
-  std::string_view inline_[kInline];
+  // A trivial type, so that a set's unused entries are never initialised (a block makes four sets).
+  struct View {
+    const char* data;
+    size_t size;
+    std::string_view view() const { return {data, size}; }
+  };
+  View inline_[kInline];
   uint32_t keys_[kInline];  // keyOf(inline_[i])
   size_t inline_count_ = 0;
   std::vector<std::string_view> views_;  // after the first kInline
