@@ -256,6 +256,24 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
 
 }  // namespace
 
+bool IdSet::containsMore(std::string_view id) const {
+  for (std::string_view v : views_)
+    if (sameName(v, id)) return true;
+  return false;
+}
+
+void IdSet::addMore(std::string_view id) {
+  views_.push_back(id);
+  if (hashed_) {
+    hashed_->insert(id);
+  } else if (kInline + views_.size() > kLinear) {
+    hashed_ = std::make_unique<std::unordered_set<std::string_view>>();
+    hashed_->reserve((kInline + views_.size()) * 2);
+    for (const View& v : inline_) hashed_->insert(v.view());
+    hashed_->insert(views_.begin(), views_.end());
+  }
+}
+
 bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
 
 bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_view parent_default_ns,

@@ -103,14 +103,13 @@ struct BmlContext {
 // (XmlSource keeps them) or a string given to insertCopy.
 class IdSet {
  public:
+  // The inline part here, small enough to be inlined where it is asked; the rest out of line.
   bool contains(std::string_view id) const {
     if (hashed_) return hashed_->count(id) != 0;
     const uint32_t key = keyOf(id);
     for (size_t i = 0; i < inline_count_; ++i)
       if (keys_[i] == key && sameName(inline_[i].view(), id)) return true;
-    for (std::string_view v : views_)
-      if (sameName(v, id)) return true;
-    return false;
+    return !views_.empty() && containsMore(id);
   }
   // The view is stored as is; false when the id was already there.
   bool insert(std::string_view id) {
@@ -149,16 +148,10 @@ class IdSet {
       inline_[inline_count_++] = {id.data(), id.size()};
       return;
     }
-    views_.push_back(id);
-    if (hashed_) {
-      hashed_->insert(id);
-    } else if (kInline + views_.size() > kLinear) {
-      hashed_ = std::make_unique<std::unordered_set<std::string_view>>();
-      hashed_->reserve((kInline + views_.size()) * 2);
-      for (const View& v : inline_) hashed_->insert(v.view());
-      hashed_->insert(views_.begin(), views_.end());
-    }
+    addMore(id);
   }
+  bool containsMore(std::string_view id) const;  // in views_
+  void addMore(std::string_view id);             // to views_ (and hashed_)
   // A trivial type, so that a set's unused entries are never initialised (a block makes four sets).
   struct View {
     const char* data;
