@@ -81,40 +81,6 @@ std::span<const std::string_view> defaultSyncPoints(BehaviorType type) {
   return kStartEnd;
 }
 
-bool hasDefaultSyncPoint(BehaviorType type, std::string_view sync) {
-  // The sync point names of every type, by length, as bits: start, ready, strokeStart, stroke,
-  // strokeEnd, relax, end, attackPeak.
-  auto is = [&](std::string_view candidate) { return std::memcmp(sync.data(), candidate.data(), candidate.size()) == 0; };
-  unsigned bit;
-  switch (sync.size()) {
-    case 3: if (!is("end")) return false; bit = 1u << 6; break;
-    case 5:
-      if (is("start")) bit = 1u << 0;
-      else if (is("ready")) bit = 1u << 1;
-      else if (is("relax")) bit = 1u << 5;
-      else return false;
-      break;
-    case 6: if (!is("stroke")) return false; bit = 1u << 3; break;
-    case 9: if (!is("strokeEnd")) return false; bit = 1u << 4; break;
-    case 10: if (!is("attackPeak")) return false; bit = 1u << 7; break;
-    case 11: if (!is("strokeStart")) return false; bit = 1u << 2; break;
-    default: return false;
-  }
-  unsigned points;  // as defaultSyncPoints lists them
-  switch (type) {
-    case BehaviorType::Gesture:
-    case BehaviorType::Pointing:
-    case BehaviorType::Head: points = 0x7F; break;  // kGesture
-    case BehaviorType::Gaze:
-    case BehaviorType::Posture: points = 0x63; break;  // kGaze
-    case BehaviorType::FaceLexeme:
-    case BehaviorType::FaceFacs:
-    case BehaviorType::Face: points = 0xE1; break;  // kFace
-    default: points = 0x41; break;  // kStartEnd
-  }
-  return (points & bit) != 0;
-}
-
 bool isPersistent(BehaviorType type) {
   return type == BehaviorType::HeadDirectionShift || type == BehaviorType::GazeShift ||
          type == BehaviorType::FaceShift || type == BehaviorType::PostureShift;

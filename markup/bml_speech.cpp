@@ -144,14 +144,16 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         const std::string_view raw = id_value ? shortString(id_value) : "";  // lives as long as the source
         std::string scratch;
         std::string_view id = normalisedView(raw, scratch);
+        // raw itself (already normal, nearly always), so its end: no compare needed below.
+        const bool id_is_view = !id.empty() && id.data() == raw.data();
         if (is_mark) {
           size_t colon = id.rfind(':');
           if (colon != std::string_view::npos) id = id.substr(colon + 1);
         }
         if (id.empty()) {
           ctx.note("MARKER_WITHOUT_ID", ctx.src.posOfElement(n, qname), "speech marker <" + std::string(local) + "> has no id; ignored", beh.id);
-        } else if (!(raw.ends_with(id) ? tc.marker_ids.insert(raw.substr(raw.size() - id.size()))
-                                         : tc.marker_ids.insertCopy(id))) {
+        } else if (!(id_is_view || raw.ends_with(id) ? tc.marker_ids.insert(raw.substr(raw.size() - id.size()))
+                                                      : tc.marker_ids.insertCopy(id))) {
           ctx.note("DUPLICATE_MARKER", ctx.src.posOfElement(n, qname), "speech marker \"" + std::string(id) + "\" appears twice; the first one counts", beh.id);
         } else {
           // A speech with markers usually has several: start with room for a few, not one.
