@@ -201,8 +201,8 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   Block& block = doc.blocks.emplace_back();
   block.pos = ctx.src.pos(el);
   block.dialect = dialectName(ctx.dialect);
-  ctx.block_id.clear();
-  ctx.character.clear();
+  ctx.block_id = {};
+  ctx.character = {};
   pugi::xml_attribute id_attr = el.attribute("id");
   std::string id = normaliseSpace(id_attr.value());
   if (id.empty()) {
@@ -217,8 +217,8 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
     ctx.block_id = id;
     ctx.note("GENERATED_ID", block.pos, "<bml> block has no id; using generated id \"" + id + "\"");
   }
-  ctx.block_id = id;
   block.id = std::move(id);
+  ctx.block_id = block.id;
 
   pugi::xml_attribute composition;
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {

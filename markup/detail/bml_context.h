@@ -71,9 +71,10 @@ struct BmlContext {
   pugi::xml_node unprefixed_root;
   std::string_view root_default_ns;
 
-  // The block being read.
-  std::string block_id;
-  std::string character;
+  // The block being read: views of its id and character (of the id being generated, while
+  // its note is reported).
+  std::string_view block_id;
+  std::string_view character;
 
   bool legacy() const { return dialect != BmlDialect::Bml10; }
   // Element whose namespace makes it a BML element in this document (core, or un-prefixed in an
@@ -87,7 +88,12 @@ struct BmlContext {
   bool isBmlNamespace(pugi::xml_node node, std::string_view ns) const;
 
   std::string feedbackId(std::string_view behavior_id) const {
-    return behavior_id.empty() ? block_id : block_id + ":" + std::string(behavior_id);
+    std::string id(block_id);
+    if (!behavior_id.empty()) {
+      id += ':';
+      id += behavior_id;
+    }
+    return id;
   }
   void error(BmlWarning type, SourcePos pos, std::string message, std::string_view behavior_id = {});
   void warning(BmlWarning type, SourcePos pos, std::string message, std::string_view behavior_id = {});
