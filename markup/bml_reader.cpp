@@ -43,7 +43,7 @@ std::string dialectCode(BmlDialect dialect) {
 }
 
 // Block::dialect (markup/ir.h).
-std::string dialectName(BmlDialect dialect) {
+std::string_view dialectName(BmlDialect dialect) {
   switch (dialect) {
     case BmlDialect::Bml10: return "";
     case BmlDialect::Draft1: return "draft1";
@@ -200,7 +200,7 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   // Built in place; popped again when it fails.
   Block& block = doc.blocks.emplace_back();
   block.pos = ctx.src.pos(el);
-  block.dialect = dialectName(ctx.dialect);
+  if (const std::string_view dialect = dialectName(ctx.dialect); !dialect.empty()) block.dialect = dialect;
   ctx.block_id = {};
   ctx.character = {};
   pugi::xml_attribute id_attr = el.attribute("id");
