@@ -21,7 +21,9 @@
 // - Something inside <required> dropped: the block fails with IMPOSSIBLE_TO_SCHEDULE at `<bml`.
 #include <algorithm>
 #include <cstring>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "markup/detail/bml_context.h"
 #include "markup/detail/readers.h"
@@ -41,7 +43,7 @@ std::string dialectCode(BmlDialect dialect) {
 }
 
 // Block::dialect (markup/ir.h).
-std::string dialectName(BmlDialect dialect) {
+std::string_view dialectName(BmlDialect dialect) {
   switch (dialect) {
     case BmlDialect::Bml10: return "";
     case BmlDialect::Draft1: return "draft1";
@@ -115,18 +117,53 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
                 "custom behaviour " + what + " is not supported; skipped with its content", id);
 }
 
+// The element children of a node, gathered in one pass over its children (text between them
+// included), so that they can be counted for a reserve and then read without that pass again.
+class ElementChildren {
+ public:
+  explicit ElementChildren(pugi::xml_node parent) {
+    for (pugi::xml_node c = parent.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element) push(c);
+  }
+  ElementChildren(const ElementChildren&) = delete;
+  ElementChildren& operator=(const ElementChildren&) = delete;
+  std::span<const pugi::xml_node> nodes() const {
+    return heap_.empty() ? std::span<const pugi::xml_node>(inline_.nodes, count_) : std::span<const pugi::xml_node>(heap_);
+  }
+
+ private:
+  void push(pugi::xml_node node) {
+    if (count_ < kInline) {
+      new (&inline_.nodes[count_++]) pugi::xml_node(node);  // a trivial copy into raw storage
+      return;
+    }
+    if (heap_.empty()) heap_.assign(inline_.nodes, inline_.nodes + kInline);
+    heap_.push_back(node);
+  }
+  static constexpr size_t kInline = 64;
+  // Raw storage: pugi::xml_node's default constructor is an out-of-line call, not worth 64
+  // of per block.
+  union Inline {
+    Inline() {}
+    pugi::xml_node nodes[kInline];
+  } inline_;
+  size_t count_ = 0;
+  std::vector<pugi::xml_node> heap_;  // all of them, once there are more than kInline
+};
+
 // Children of <bml> or <required>; <required> nests at most kMaxDepth deep (XmlSource::load).
 // A block holds at most this many elements (behaviours, constraints): enough for any conversation,
 // and it keeps memory and scheduling time bounded whatever the input (DESIGN.md, Hostile input).
 constexpr size_t kMaxBlockElements = 50000;
 
-void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, bool required) {
+void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, const ElementChildren& children,
+                  bool required) {
   // The default namespace in scope for the children, looked up once rather than per child.
-  const std::string_view parent_ns = namespaceOfPrefix(parent, {});
+  const std::string_view parent_ns =
+      parent == ctx.unprefixed_root ? ctx.root_default_ns : namespaceOfPrefix(parent, {});
   // Whether an unprefixed child without its own xmlns= (nearly every child) is a BML element.
   int plain_child_is_bml = -1;  // unknown until the first such child
-  for (pugi::xml_node child = parent.first_child(); child; child = child.next_sibling()) {
-    if (child.type() != pugi::node_element) continue;
+  for (const pugi::xml_node child : children.nodes()) {
     if (state.capped) return;
     if (++state.elements > kMaxBlockElements) {
       state.capped = true;
@@ -150,7 +187,7 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, boo
     if (!bml) {
       reportSkipped(ctx, state, child, false);
     } else if (is(local, "required")) {
-      readChildren(ctx, state, child, true);
+      readChildren(ctx, state, child, ElementChildren(child), true);
     } else if (is(local, "constraint")) {
       readConstraintElement(ctx, state, child, required);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
@@ -163,9 +200,9 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   // Built in place; popped again when it fails.
   Block& block = doc.blocks.emplace_back();
   block.pos = ctx.src.pos(el);
-  block.dialect = dialectName(ctx.dialect);
-  ctx.block_id.clear();
-  ctx.character.clear();
+  if (const std::string_view dialect = dialectName(ctx.dialect); !dialect.empty()) block.dialect = dialect;
+  ctx.block_id = {};
+  ctx.character = {};
   pugi::xml_attribute id_attr = el.attribute("id");
   std::string id = normaliseSpace(id_attr.value());
   if (id.empty()) {
@@ -180,12 +217,12 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
     ctx.block_id = id;
     ctx.note("GENERATED_ID", block.pos, "<bml> block has no id; using generated id \"" + id + "\"");
   }
-  block.id = id;
-  ctx.block_id = id;
+  block.id = std::move(id);
+  ctx.block_id = block.id;
 
   pugi::xml_attribute composition;
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    std::string_view name = a.name();
+    const std::string_view name = shortString(a.name());
     if (name == "xmlns" || name.starts_with("xmlns:") || name == "id") continue;
     if (name == "characterId") {
       block.character = a.value();
@@ -210,15 +247,32 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   ctx.character = block.character;
   if (composition) block.composition = readComposition(ctx, el, composition);
 
-  size_t children = 0;
-  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) children += c.type() == pugi::node_element;
-  block.behaviors.reserve(std::min(children, kMaxBlockElements));
+  const ElementChildren children(el);
+  block.behaviors.reserve(std::min(children.nodes().size(), kMaxBlockElements));
   BlockState state(block);
-  readChildren(ctx, state, el, false);
+  readChildren(ctx, state, el, children, false);
   if (!resolveBlockReferences(ctx, state)) doc.blocks.pop_back();
 }
 
 }  // namespace
+
+bool IdSet::containsMore(std::string_view id) const {
+  for (std::string_view v : views_)
+    if (sameName(v, id)) return true;
+  return false;
+}
+
+void IdSet::addMore(std::string_view id) {
+  views_.push_back(id);
+  if (hashed_) {
+    hashed_->insert(id);
+  } else if (kInline + views_.size() > kLinear) {
+    hashed_ = std::make_unique<std::unordered_set<std::string_view>>();
+    hashed_->reserve((kInline + views_.size()) * 2);
+    for (const View& v : inline_) hashed_->insert(v.view());
+    hashed_->insert(views_.begin(), views_.end());
+  }
+}
 
 bool BmlContext::isBmlElement(pugi::xml_node node) const { return isBmlNamespace(node, namespaceOf(node)); }
 
@@ -230,15 +284,15 @@ bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_vi
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = a.name();
-    const AttributeEntry entry{name.data(), name.size(), a.value()};
+    const std::string_view name = shortString(a.name()), value = shortString(a.value());
+    const AttributeEntry entry{name.data(), name.size(), value.data(), value.size()};
     out.add(entry);
     switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value;
+        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value_data;
         break;
       case 'i':
-        if (!out.id && is(name, "id")) out.id = entry.value;
+        if (!out.id.data() && is(name, "id")) out.id = value;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax
@@ -293,6 +347,10 @@ void readBml(const XmlSource& source, const ReadOptions& options, Document& out_
   BmlContext ctx{source, options, out};
   pugi::xml_node root = source.root();
   std::string_view root_ns = namespaceOf(root);
+  if (prefixOf(root.name()).empty()) {
+    ctx.unprefixed_root = root;
+    ctx.root_default_ns = root_ns;
+  }
   if (localName(root.name()) == "act") {
     ctx.dialect = BmlDialect::SmartBody;
     ctx.rewrite(Rewrite::Namespace, source.pos(root), "SmartBody <act> wrapper: its <bml> blocks read as BML 1.0");

@@ -4,6 +4,7 @@
 
 #include <bitset>
 #include <forward_list>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -65,9 +66,15 @@ struct BmlContext {
   BmlDialect dialect = BmlDialect::Bml10;
   std::bitset<static_cast<size_t>(Rewrite::Count)> reported;
 
-  // The block being read.
-  std::string block_id;
-  std::string character;
+  // The root's default namespace when the root has no prefix (readBml looks it up anyway), so
+  // that reading the children of a root <bml> does not look it up again.
+  pugi::xml_node unprefixed_root;
+  std::string_view root_default_ns;
+
+  // The block being read: views of its id and character (of the id being generated, while
+  // its note is reported).
+  std::string_view block_id;
+  std::string_view character;
 
   bool legacy() const { return dialect != BmlDialect::Bml10; }
   // Element whose namespace makes it a BML element in this document (core, or un-prefixed in an
@@ -81,7 +88,12 @@ struct BmlContext {
   bool isBmlNamespace(pugi::xml_node node, std::string_view ns) const;
 
   std::string feedbackId(std::string_view behavior_id) const {
-    return behavior_id.empty() ? block_id : block_id + ":" + std::string(behavior_id);
+    std::string id(block_id);
+    if (!behavior_id.empty()) {
+      id += ':';
+      id += behavior_id;
+    }
+    return id;
   }
   void error(BmlWarning type, SourcePos pos, std::string message, std::string_view behavior_id = {});
   void warning(BmlWarning type, SourcePos pos, std::string message, std::string_view behavior_id = {});
@@ -97,13 +109,13 @@ struct BmlContext {
 // (XmlSource keeps them) or a string given to insertCopy.
 class IdSet {
  public:
+  // The inline part here, small enough to be inlined where it is asked; the rest out of line.
   bool contains(std::string_view id) const {
-    if (!hashed_.empty()) return hashed_.count(id) != 0;
+    if (hashed_) return hashed_->count(id) != 0;
+    const uint32_t key = keyOf(id);
     for (size_t i = 0; i < inline_count_; ++i)
-      if (sameName(inline_[i], id)) return true;
-    for (std::string_view v : views_)
-      if (sameName(v, id)) return true;
-    return false;
+      if (keys_[i] == key && sameName(inline_[i].view(), id)) return true;
+    return !views_.empty() && containsMore(id);
   }
   // The view is stored as is; false when the id was already there.
   bool insert(std::string_view id) {
@@ -127,24 +139,37 @@ class IdSet {
  private:
   static constexpr size_t kInline = 8;
   static constexpr size_t kLinear = 24;
+  // Length and three bytes: ids of a block nearly always differ in it, so the inline ids are
+  // told apart by one integer compare each.
+  static uint32_t keyOf(std::string_view id) {
+    const size_t n = id.size();
+    if (n == 0) return 0;
+    return static_cast<uint32_t>(n & 0xFF) | static_cast<uint32_t>(static_cast<unsigned char>(id[0])) << 8 |
+           static_cast<uint32_t>(static_cast<unsigned char>(id[n - 1])) << 16 |
+           static_cast<uint32_t>(static_cast<unsigned char>(id[n / 2])) << 24;
+  }
   void add(std::string_view id) {
     if (inline_count_ < kInline) {
-      inline_[inline_count_++] = id;
+      keys_[inline_count_] = keyOf(id);
+      inline_[inline_count_++] = {id.data(), id.size()};
       return;
     }
-    views_.push_back(id);
-    if (!hashed_.empty()) {
-      hashed_.insert(id);
-    } else if (kInline + views_.size() > kLinear) {
-      hashed_.reserve((kInline + views_.size()) * 2);
-      hashed_.insert(inline_, inline_ + kInline);
-      hashed_.insert(views_.begin(), views_.end());
-    }
+    addMore(id);
   }
-  std::string_view inline_[kInline];
+  bool containsMore(std::string_view id) const;  // in views_
+  void addMore(std::string_view id);             // to views_ (and hashed_)
+  // A trivial type, so that a set's unused entries are never initialised (a block makes four sets).
+  struct View {
+    const char* data;
+    size_t size;
+    std::string_view view() const { return {data, size}; }
+  };
+  View inline_[kInline];
+  uint32_t keys_[kInline];  // keyOf(inline_[i])
   size_t inline_count_ = 0;
   std::vector<std::string_view> views_;  // after the first kInline
-  std::unordered_set<std::string_view> hashed_;
+  // Made only for a set that grows past kLinear: a block has several sets, nearly all small.
+  std::unique_ptr<std::unordered_set<std::string_view>> hashed_;
   std::forward_list<std::string> owned_;
 };
 
@@ -169,12 +194,14 @@ struct BlockState {
 struct AttributeEntry {
   const char* name_data;  // in the parsed buffer
   size_t name_size;
-  const char* value;  // NUL-terminated, in the parsed buffer
+  const char* value_data;  // NUL-terminated, in the parsed buffer
+  size_t value_size;
   std::string_view name() const { return {name_data, name_size}; }
+  std::string_view value() const { return {value_data, value_size}; }
 };
 struct ElementAttributes {
   const char* xmlns = nullptr;  // value of the first xmlns=, or null when there is none
-  const char* id = nullptr;     // value of the first id=, or null when there is none
+  std::string_view id;          // value of the first id=; data() is null when there is none
   size_t sync_like = 0;         // attributes that may be sync points (an upper bound, for reserve)
 
   // Every attribute in document order.
@@ -213,8 +240,8 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
 
 // bml_speech.cpp
 // Fills text, markers and audio_ref of a speech behaviour. Returns false (diagnosed) when the
-// speech cannot be read.
-bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, Behavior& out_beh);
+// speech cannot be read. ref: the element's first ref= (pre-1.0 audio), null when it has none.
+bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& out_beh);
 
 // bml_constraints.cpp
 void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required);
