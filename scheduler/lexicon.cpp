@@ -86,8 +86,8 @@ bool typeNeedsLexeme(markup::BehaviorType type) {
 }
 
 namespace {
-// Per type, its run of entries in kEntries (entries of a type are listed together) and its
-// default entry: a lookup scans only its type's lexemes.
+// Per type, its run of entries in kEntries (entries of a type are listed together): a lookup
+// scans only its type's entries.
 struct TypeRange {
   uint16_t first = 0, end = 0;
 };

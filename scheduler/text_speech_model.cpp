@@ -31,8 +31,6 @@ constexpr std::array<uint8_t, 256> kClasses = [] {
 // Only for the letters kept by SyllableCounter (0 = none yet).
 bool isVowel(char c) { return (kClasses[static_cast<unsigned char>(c)] & kVowel) != 0; }
 
-}  // namespace
-
 // A word's syllables from its counts and last three letters (lower case, most recent first).
 int syllableCount(int letters, int digits, int groups, char last, char second, char third) {
   if (letters == 0) return digits > 0 ? std::max(1, (digits * 3 + 1) / 2) : 0;
@@ -68,8 +66,6 @@ class SyllableCounter {
   int letters_ = 0, digits_ = 0, groups_ = 0;
   bool in_vowel_ = false;
 };
-
-namespace {
 
 // 64 characters of a text as one bit each per class. Past the end of the text, spaces.
 struct Window {

@@ -66,6 +66,46 @@ std::string resolvingBody(int count) {
   return body;
 }
 
+// A reproducible xorshift sequence: next(n) is in [0, n).
+struct XorShift {
+  uint64_t state;
+  size_t next(uint64_t n) {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<size_t>(state % n);
+  }
+};
+
+// Words begun in plain, by the definition: maximal runs of non-white characters.
+uint32_t wordsBegun(const std::string& plain) {
+  uint32_t count = 0;
+  bool inside = false;
+  for (char c : plain) {
+    const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!space && !inside) ++count;
+    inside = !space;
+  }
+  return count;
+}
+
+// The speech read from xml (the text of one <text>) has plain's normalised text and a marker
+// at each of expected's word indices.
+void checkSpeech(const std::string& xml, const std::string& plain, const std::vector<uint32_t>& expected) {
+  CAPTURE(xml);
+  Read r = read(kOpen + "<speech id=\"s1\"><text>" + xml + "</text></speech>\n</bml>\n");
+  REQUIRE(r.doc.blocks.size() == 1);
+  REQUIRE(r.doc.blocks[0].behaviors.size() == 1);
+  const Behavior& s = r.doc.blocks[0].behaviors[0];
+  // pugixml turns \r\n into \n (parse_eol) before the text is normalised; white space either way.
+  std::string eol;
+  for (size_t i = 0; i < plain.size(); ++i)
+    if (!(plain[i] == '\r' && i + 1 < plain.size() && plain[i + 1] == '\n')) eol += plain[i];
+  CHECK(s.text == detail::normaliseSpace(eol));
+  REQUIRE(s.markers.size() == expected.size());
+  for (size_t m = 0; m < expected.size(); ++m) CHECK(s.markers[m].word_index == expected[m]);
+}
+
 }  // namespace
 
 TEST_SUITE("markup") {
@@ -123,13 +163,8 @@ TEST_CASE("speechTextIsNormalisedAndItsWordsCountedAsTheDefinitionsSay") {
   // and a marker's word_index the number of words begun before it.
   const std::string white[] = {" ", "  ", "\t", "\n", "\r\n", " \n\t ", ""};
   const std::string words[] = {"a", "word", "long-words-here", "x.", "caf\xC3\xA9", "1234567890123456789"};
-  uint64_t state = 0x9E3779B97F4A7C15ull;
-  auto next = [&](uint64_t n) {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return static_cast<size_t>(state % n);
-  };
+  XorShift rng{0x9E3779B97F4A7C15ull};
+  auto next = [&](uint64_t n) { return rng.next(n); };
   for (int k = 0; k < 300; ++k) {
     std::string xml, plain;
     std::vector<uint32_t> expected;
@@ -140,30 +175,11 @@ TEST_CASE("speechTextIsNormalisedAndItsWordsCountedAsTheDefinitionsSay") {
       plain += piece;
       xml += piece;
       if (next(4) == 0) {
-        // Words begun so far, by the definition: maximal runs of non-white characters.
-        uint32_t count = 0;
-        bool inside = false;
-        for (char c : plain) {
-          const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
-          if (!space && !inside) ++count;
-          inside = !space;
-        }
-        expected.push_back(count);
+        expected.push_back(wordsBegun(plain));
         xml += "<sync id=\"m" + std::to_string(markers++) + "\"/>";
       }
     }
-    CAPTURE(xml);
-    Read r = read(kOpen + "<speech id=\"s1\"><text>" + xml + "</text></speech>\n</bml>\n");
-    REQUIRE(r.doc.blocks.size() == 1);
-    REQUIRE(r.doc.blocks[0].behaviors.size() == 1);
-    const Behavior& s = r.doc.blocks[0].behaviors[0];
-    // pugixml turns \r\n into \n (parse_eol) before the text is normalised; white space either way.
-    std::string eol;
-    for (size_t i = 0; i < plain.size(); ++i)
-      if (!(plain[i] == '\r' && i + 1 < plain.size() && plain[i + 1] == '\n')) eol += plain[i];
-    CHECK(s.text == detail::normaliseSpace(eol));
-    REQUIRE(s.markers.size() == expected.size());
-    for (size_t m = 0; m < expected.size(); ++m) CHECK(s.markers[m].word_index == expected[m]);
+    checkSpeech(xml, plain, expected);
   }
 }
 
@@ -173,13 +189,8 @@ TEST_CASE("longSpeechTextsOfSingleSpacedWordsAreNormalisedAndCountedAsShortOnesA
   // then, so that chunks start and end on every kind of byte.
   const std::string words[] = {"a", "to", "the", "word", "doctor,", "gentlemen", "yourselves", "caf\xC3\xA9"};
   const std::string rare[] = {"  ", "\t", "\n      ", " \n", "\r\n"};
-  uint64_t state = 0x2545F4914F6CDD1Dull;
-  auto next = [&](uint64_t n) {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return static_cast<size_t>(state % n);
-  };
+  XorShift rng{0x2545F4914F6CDD1Dull};
+  auto next = [&](uint64_t n) { return rng.next(n); };
   for (int k = 0; k < 200; ++k) {
     std::string xml, plain;
     std::vector<uint32_t> expected;
@@ -195,29 +206,12 @@ TEST_CASE("longSpeechTextsOfSingleSpacedWordsAreNormalisedAndCountedAsShortOnesA
         plain += text;
         xml += text;
         if (part == 0 && cut < piece.size()) {
-          uint32_t begun = 0;
-          bool inside = false;
-          for (char c : plain) {
-            const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
-            if (!space && !inside) ++begun;
-            inside = !space;
-          }
-          expected.push_back(begun);
+          expected.push_back(wordsBegun(plain));
           xml += "<sync id=\"m" + std::to_string(markers++) + "\"/>";
         }
       }
     }
-    CAPTURE(xml);
-    Read r = read(kOpen + "<speech id=\"s1\"><text>" + xml + "</text></speech>\n</bml>\n");
-    REQUIRE(r.doc.blocks.size() == 1);
-    REQUIRE(r.doc.blocks[0].behaviors.size() == 1);
-    const Behavior& s = r.doc.blocks[0].behaviors[0];
-    std::string eol;  // pugixml reads \r\n as \n (parse_eol)
-    for (size_t i = 0; i < plain.size(); ++i)
-      if (!(plain[i] == '\r' && i + 1 < plain.size() && plain[i + 1] == '\n')) eol += plain[i];
-    CHECK(s.text == detail::normaliseSpace(eol));
-    REQUIRE(s.markers.size() == expected.size());
-    for (size_t m = 0; m < expected.size(); ++m) CHECK(s.markers[m].word_index == expected[m]);
+    checkSpeech(xml, plain, expected);
   }
 }
 
