@@ -95,7 +95,6 @@ struct Scratch {
   std::vector<std::pair<std::string_view, int>> index;
   std::vector<size_t> order;
   std::vector<int> soft;  // soft edges being tried
-  std::vector<std::pair<int, uint32_t>> tier_segments[kTierCount];  // (behaviour, segment) per tier
   SpeechTimes speech;
   ConstraintGraph graph;
   ConstraintGraph local;  // one behaviour or constraint and what it names (breakLocalConflicts)
@@ -127,31 +126,37 @@ std::string qualified(const markup::Block& block, const markup::Behavior& b) { r
 // Older dialects report the seven gesture points for more types (draft 1.0: face, gaze and
 // posture; the Vienna draft: every type). They are aliases of the BML 1.0 points: the stroke
 // of a face is its attack peak, of a gaze or posture the moment it is reached.
-void addDialectAliases(const markup::Block& block, const markup::Behavior& beh, std::vector<SyncTime>& syncs,
-                       size_t first) {
+// The behaviour's points are syncs[first, last); returns how many were inserted there.
+size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh, std::vector<SyncTime>& syncs,
+                         size_t first, size_t last) {
   auto find = [&](std::string_view key) -> int {
-    for (size_t i = first; i < syncs.size(); ++i)
+    for (size_t i = first; i < last; ++i)
       if (syncs[i].key == key) return static_cast<int>(i);
     return -1;
   };
-  if (find("stroke") >= 0) return;  // already a gesture-like list
+  if (find("stroke") >= 0) return 0;  // already a gesture-like list
   const bool face = beh.type == BehaviorType::FaceLexeme || beh.type == BehaviorType::FaceFacs ||
                     beh.type == BehaviorType::Face;
   const bool held = beh.type == BehaviorType::Gaze || beh.type == BehaviorType::Posture;
-  if (!face && !held && block.dialect != "vienna") return;
+  if (!face && !held && block.dialect != "vienna") return 0;
   const char* anchor = face ? "attackPeak" : held ? "ready" : "start";
   int a = find(anchor);
-  if (a < 0) return;
+  if (a < 0) return 0;
   const double t = syncs[a].time_s;
   SyncTime extra[4];
   size_t count = 0;
   for (const char* k : {"ready", "strokeStart", "stroke", "strokeEnd"})
     if (find(k) < 0) extra[count++] = {k, t};
   syncs.insert(syncs.begin() + a + 1, extra, extra + count);
+  last += count;
   if (find("relax") < 0) {
     int e = find("end");
-    if (e >= 0) syncs.insert(syncs.begin() + e, SyncTime{"relax", syncs[e].time_s});
+    if (e >= 0) {
+      syncs.insert(syncs.begin() + e, SyncTime{"relax", syncs[e].time_s});
+      ++count;
+    }
   }
+  return count;
 }
 
 class BlockSolver {
@@ -169,6 +174,8 @@ class BlockSolver {
   void buildHard(ConstraintGraph& g);
   void declareSoft(ConstraintGraph& g);
   void addSoft(ConstraintGraph& g, int first_tier);
+  // Fills out's behaviours and sync times from the solution t; returns the latest time.
+  double output(const std::vector<double>& t, BlockPlan& out) const;
   bool dropForCycle(const std::vector<int>& owners);
   int dropCost(int v, int limit);
   bool dependents_built_ = false;
@@ -530,24 +537,65 @@ void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
 
 // Declared tier by tier, so that each tier's soft equalities are one run of edge ids (every
 // other id: an equality is two edges), in behaviour and segment order.
+// One pass over the segments per tier: cheaper than sorting them into tiers first.
 void BlockSolver::declareSoft(ConstraintGraph& g) {
-  for (auto& bucket : x_.tier_segments) bucket.clear();
-  for (size_t i = 0; i < state_.size(); ++i) {
-    const BehaviorState& st = state_[i];
-    if (st.dropped || st.key_count == 0) continue;
-    for (uint32_t k = 0; k + 1 < st.key_count; ++k)
-      x_.tier_segments[static_cast<size_t>(x_.segments[st.first_segment + k].tier)].push_back({static_cast<int>(i), k});
-  }
   for (int tier = 0; tier < kTierCount; ++tier) {
     tier_first_edge_[tier] = g.edgeCount();
-    for (const auto& [i, k] : x_.tier_segments[static_cast<size_t>(tier)]) {
-      const BehaviorState& st = state_[static_cast<size_t>(i)];
-      Segment& seg = x_.segments[st.first_segment + k];
-      const int from = st.first_node + static_cast<int>(k);
-      seg.soft_edge = g.addSoftEquality(from + 1, from, seg.default_s, owners_.internal(i));
+    for (size_t i = 0; i < state_.size(); ++i) {
+      const BehaviorState& st = state_[i];
+      if (st.dropped || st.key_count == 0) continue;
+      Segment* seg = x_.segments.data() + st.first_segment;
+      for (uint32_t k = 0; k + 1 < st.key_count; ++k, ++seg) {
+        if (seg->tier != tier) continue;
+        const int from = st.first_node + static_cast<int>(k);
+        seg->soft_edge = g.addSoftEquality(from + 1, from, seg->default_s, owners_.internal(static_cast<int>(i)));
+      }
     }
     tier_end_edge_[tier] = g.edgeCount();
   }
+}
+
+double BlockSolver::output(const std::vector<double>& t, BlockPlan& out) const {
+  size_t kept = 0, points = 0;
+  for (const BehaviorState& st : state_)
+    if (!st.dropped) ++kept, points += st.key_count;
+  out.behaviors.resize(kept);
+  out.syncs.resize(points);
+  // Through plain pointers and locals: with push_back the compiler keeps the loop's counters in
+  // memory, as the vector's stores might change them.
+  PlannedBehavior* pb = out.behaviors.data();
+  SyncTime* sync = out.syncs.data();
+  const std::string_view* names = x_.keys.data();
+  double end = 0.0;
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const BehaviorState& st = state_[i];
+    if (st.dropped) continue;
+    pb->ir_index = static_cast<int>(i);
+    pb->first_sync = static_cast<uint32_t>(sync - out.syncs.data());
+    pb->sync_count = st.key_count;
+    const double* times = t.data() + st.first_node;
+    for (uint32_t k = 0; k < st.key_count; ++k, ++sync) {
+      sync->key = names[st.first_key + k];
+      sync->time_s = times[k];
+      end = std::max(end, times[k]);
+    }
+    ++pb;
+  }
+  if (b_.dialect == "draft1" || b_.dialect == "vienna") {
+    // Aliases are inserted behaviour by behaviour, from the last, so earlier ranges stand;
+    // then the ranges are renumbered.
+    for (size_t j = out.behaviors.size(); j-- > 0;) {
+      PlannedBehavior& b = out.behaviors[j];
+      b.sync_count += static_cast<uint32_t>(addDialectAliases(b_, b_.behaviors[static_cast<size_t>(b.ir_index)],
+                                                              out.syncs, b.first_sync, b.first_sync + b.sync_count));
+    }
+    uint32_t first = 0;
+    for (PlannedBehavior& b : out.behaviors) {
+      b.first_sync = first;
+      first += b.sync_count;
+    }
+  }
+  return end;
 }
 
 void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
@@ -857,28 +905,7 @@ bool BlockSolver::run(BlockPlan& out) {
       continue;
     }
     if (required_dropped_) return failRequired();
-    out.behaviors.clear();
-    out.syncs.clear();
-    out.syncs.reserve(x_.keys.size());
-    out.behaviors.reserve(state_.size());
-    const bool aliases = b_.dialect == "draft1" || b_.dialect == "vienna";
-    double end = 0.0;
-    for (size_t i = 0; i < state_.size(); ++i) {
-      if (state_[i].dropped) continue;
-      PlannedBehavior pb;
-      pb.ir_index = static_cast<int>(i);
-      pb.first_sync = static_cast<uint32_t>(out.syncs.size());
-      auto k_names = keys(static_cast<int>(i));
-      for (size_t k = 0; k < k_names.size(); ++k) {
-        double v = t[state_[i].first_node + k];
-        out.syncs.push_back({k_names[k], v});
-        end = std::max(end, v);
-      }
-      if (aliases) addDialectAliases(b_, b_.behaviors[i], out.syncs, pb.first_sync);
-      pb.sync_count = static_cast<uint32_t>(out.syncs.size() - pb.first_sync);
-      out.behaviors.push_back(pb);
-    }
-    out.planned_end_s = end;
+    out.planned_end_s = output(t, out);
     out.solver_work = work_ + g.work();
     return true;
   }

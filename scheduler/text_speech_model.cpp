@@ -113,6 +113,19 @@ Window classify(const unsigned char* p, size_t avail) {
   return w;
 }
 
+// std::popcount is a call into libgcc unless the target has POPCNT (Debian's x86-64 baseline
+// does not); the bit trick inline costs less than the call.
+int bitCount(uint64_t x) {
+#if defined(__POPCNT__) || !defined(__x86_64__)
+  return std::popcount(x);
+#else
+  x -= (x >> 1) & 0x5555555555555555u;
+  x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+  x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Fu;
+  return static_cast<int>((x * 0x0101010101010101u) >> 56);
+#endif
+}
+
 // Syllables of the word at bits [s, e) of a window over p. When its letters are one run
 // (what is not a letter only before or after them: "(hello", "world,"), from the window's
 // bits: vowel groups start at a vowel after a non-vowel, and no non-letter splits a group.
@@ -120,7 +133,7 @@ Window classify(const unsigned char* p, size_t avail) {
 int wordSyllables(const unsigned char* p, const Window& w, int s, int e) {
   const uint64_t word = (e == 64 ? ~uint64_t{0} : (uint64_t{1} << e) - 1) & (~uint64_t{0} << s);
   const uint64_t letters = w.letter & word;
-  const int digits = std::popcount(w.digit & word);
+  const int digits = bitCount(w.digit & word);
   if (letters == 0) return syllableCount(0, digits, 0, 0, 0, 0);
   const int first = std::countr_zero(letters), last = 63 - std::countl_zero(letters);
   const uint64_t run = letters >> first;
@@ -130,7 +143,7 @@ int wordSyllables(const unsigned char* p, const Window& w, int s, int e) {
     return counter.count();
   }
   // Bit s - 1 is a space (or before the text): no vowel shifts in at the word's start.
-  const int groups = std::popcount(w.vowel & ~(w.vowel << 1) & word);
+  const int groups = bitCount(w.vowel & ~(w.vowel << 1) & word);
   const int count = last - first + 1;
   auto lowerAt = [&](int i) { return static_cast<char>(p[i] | 0x20); };
   return syllableCount(count, digits, groups, lowerAt(last), count > 1 ? lowerAt(last - 1) : 0,
