@@ -11,6 +11,7 @@
 
 #include "markup/behavior_types.h"
 #include "markup/diagnostics.h"
+#include "markup/small_vector.h"
 
 namespace anima::markup {
 
@@ -79,8 +80,10 @@ struct Behavior {
   std::string character;  // empty: the block's character
   SourcePos pos;          // the element's `<`
   bool required = false;  // inside <required>
-  std::vector<SyncBinding> syncs;
-  std::vector<Param> params;
+  // Inline capacity for what nearly every behaviour has (a gaze: three bindings, four
+  // parameters with its defaults), so that reading one allocates nothing for them.
+  SmallVector<SyncBinding, 3> syncs;
+  SmallVector<Param, 4> params;
   // speech
   std::string text;       // whitespace-normalised
   std::vector<SpeechMarker> markers;
@@ -107,7 +110,7 @@ struct Constraint {
   std::string id;  // the enclosing <constraint id>, may be empty
   bool has_ref = false;
   SyncRef ref;
-  std::vector<SyncRef> terms;
+  SmallVector<SyncRef, 2> terms;
   bool required = false;
   SourcePos pos;
 };

@@ -461,12 +461,12 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
     if (st.dropped) continue;
     int b = static_cast<int>(i);
     st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(b));
-    auto segs = segments(b);
-    for (size_t k = 0; k < segs.size(); ++k) {
-      const Segment& s = segs[k];
-      int from = st.first_node + static_cast<int>(k);
-      g.addEdge(from, from + 1, s.min_s, owners_.internal(b));
-      if (s.max_s < 1e8) g.addEdge(from + 1, from, -s.max_s, owners_.internal(b));
+    const int owner = owners_.internal(b);
+    int from = st.first_node;
+    for (const Segment& s : segments(b)) {
+      g.addEdge(from, from + 1, s.min_s, owner);
+      if (s.max_s < 1e8) g.addEdge(from + 1, from, -s.max_s, owner);
+      ++from;
     }
   }
   for (size_t i = 0; i < state_.size(); ++i) {
@@ -544,12 +544,12 @@ void BlockSolver::declareSoft(ConstraintGraph& g) {
     for (size_t i = 0; i < state_.size(); ++i) {
       const BehaviorState& st = state_[i];
       if (st.dropped || st.key_count == 0) continue;
+      // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
       Segment* seg = x_.segments.data() + st.first_segment;
-      for (uint32_t k = 0; k + 1 < st.key_count; ++k, ++seg) {
-        if (seg->tier != tier) continue;
-        const int from = st.first_node + static_cast<int>(k);
-        seg->soft_edge = g.addSoftEquality(from + 1, from, seg->default_s, owners_.internal(static_cast<int>(i)));
-      }
+      Segment* const end = seg + (st.key_count - 1);
+      const int owner = owners_.internal(static_cast<int>(i));
+      for (int from = st.first_node; seg != end; ++seg, ++from)
+        if (seg->tier == tier) seg->soft_edge = g.addSoftEquality(from + 1, from, seg->default_s, owner);
     }
     tier_end_edge_[tier] = g.edgeCount();
   }
