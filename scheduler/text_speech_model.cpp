@@ -70,6 +70,7 @@ class SyllableCounter {
 // 64 characters of a text as one bit each per class. Past the end of the text, spaces.
 struct Window {
   uint64_t space = 0, letter = 0, vowel = 0, digit = 0;
+  uint64_t group = 0;  // vowels after a non-vowel: where vowel groups start
 };
 
 Window classify(const unsigned char* p, size_t avail) {
@@ -110,6 +111,7 @@ Window classify(const unsigned char* p, size_t avail) {
     w.digit |= uint64_t{(cls & kDigit) != 0} << i;
   }
 #endif
+  w.group = w.vowel & ~(w.vowel << 1);
   return w;
 }
 
@@ -133,7 +135,8 @@ int bitCount(uint64_t x) {
 int wordSyllables(const unsigned char* p, const Window& w, int s, int e) {
   const uint64_t word = (e == 64 ? ~uint64_t{0} : (uint64_t{1} << e) - 1) & (~uint64_t{0} << s);
   const uint64_t letters = w.letter & word;
-  const int digits = bitCount(w.digit & word);
+  const uint64_t digit_bits = w.digit & word;
+  const int digits = digit_bits == 0 ? 0 : bitCount(digit_bits);
   if (letters == 0) return syllableCount(0, digits, 0, 0, 0, 0);
   const int first = std::countr_zero(letters), last = 63 - std::countl_zero(letters);
   const uint64_t run = letters >> first;
@@ -143,7 +146,7 @@ int wordSyllables(const unsigned char* p, const Window& w, int s, int e) {
     return counter.count();
   }
   // Bit s - 1 is a space (or before the text): no vowel shifts in at the word's start.
-  const int groups = bitCount(w.vowel & ~(w.vowel << 1) & word);
+  const int groups = bitCount(w.group & word);
   const int count = last - first + 1;
   auto lowerAt = [&](int i) { return static_cast<char>(p[i] | 0x20); };
   return syllableCount(count, digits, groups, lowerAt(last), count > 1 ? lowerAt(last - 1) : 0,
