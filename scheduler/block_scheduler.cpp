@@ -91,6 +91,7 @@ struct Scratch {
   std::vector<std::string_view> keys;
   std::vector<Segment> segments;
   std::vector<ResolvedBinding> bindings;
+  std::vector<int> node;  // per point (graph node): the node that stands for it (buildHard)
   std::vector<uint8_t> constraint_dropped;
   std::vector<std::pair<std::string_view, int>> index;
   std::vector<size_t> order;
@@ -171,7 +172,14 @@ class BlockSolver {
  private:
   void prepare();
   bool cascade();
-  void buildHard(ConstraintGraph& g);
+  // merge: points bound to each other with no offset share one node (see buildHard).
+  void buildHard(ConstraintGraph& g, bool merge);
+  // Builds the graph and solves it with the hard edges (and the speech defaults when they
+  // fit: *speech_on). False when the hard edges cannot all be met; the graph is then the
+  // unmerged one, whose cycle names the edges' owners.
+  bool solveHard(ConstraintGraph& g, bool& speech_on);
+  // The graph node of point v (the point's own node, or the one it was merged into).
+  int nodeFor(int v) const { return x_.node[static_cast<size_t>(v)]; }
   void declareSoft(ConstraintGraph& g);
   void addSoft(ConstraintGraph& g, int first_tier);
   // Fills out's behaviours and sync times from the solution t; returns the latest time.
@@ -451,21 +459,75 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
   return state_[at.behavior].first_node + at.key;
 }
 
-void BlockSolver::buildHard(ConstraintGraph& g) {
+// A binding with no offset to a point of this block (stroke="s1:tm1", start="0") makes its
+// point the same time as the other: both are one node of the graph, so the equality's two
+// edges, and their relaxations in every solve, go. The system is the same, and so is its least
+// solution; only a cycle would name other owners (the merged equalities have none), so a hard
+// solve that fails is done again on the unmerged graph (solveHard). Not for documents whose
+// bare times are relative to a free origin (shiftsToOrigin): the origin is not bounded by the
+// block start, so merging a point into it would change the system.
+void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
   origin_ = 0;
   if (shiftsToOrigin()) {
     origin_ = g.addNode(ConstraintGraph::kNoOwner);
+    merge = false;
   }
   for (size_t i = 0; i < state_.size(); ++i) {
     BehaviorState& st = state_[i];
+    if (!st.dropped) st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(static_cast<int>(i)));
+  }
+  std::vector<int>& node = x_.node;
+  node.resize(static_cast<size_t>(g.nodeCount()));
+  std::iota(node.begin(), node.end(), 0);
+  // The node a binding's point is tied to, and the offset.
+  auto targetOf = [&](const ResolvedBinding& r, const markup::SyncBinding& bind, double& offset) {
+    offset = bind.ref.offset_s;
+    if (r.target == ResolvedBinding::kAtStart) return origin_;
+    if (r.target == ResolvedBinding::kExternal) {
+      offset += r.absolute;
+      return 0;
+    }
+    return state_[static_cast<size_t>(r.target)].first_node + r.target_key;
+  };
+  auto mergeable = [&](const ResolvedBinding& r, double offset) {
+    return merge && offset == 0.0 && r.target != ResolvedBinding::kExternal;
+  };
+  if (merge) {
+    // Union-find over the points, the block start (node 0) always a root.
+    auto root = [&](int v) {
+      while (node[static_cast<size_t>(v)] != v) {
+        node[static_cast<size_t>(v)] = node[static_cast<size_t>(node[static_cast<size_t>(v)])];
+        v = node[static_cast<size_t>(v)];
+      }
+      return v;
+    };
+    for (size_t i = 0; i < state_.size(); ++i) {
+      if (state_[i].dropped) continue;
+      const ResolvedBinding* resolved = x_.bindings.data() + state_[i].first_binding;
+      for (const auto& bind : b_.behaviors[i].syncs) {
+        const ResolvedBinding& r = *resolved++;
+        double offset = 0.0;
+        const int target = targetOf(r, bind, offset);
+        if (!mergeable(r, offset)) continue;
+        const int a = root(state_[i].first_node + r.own_key), b = root(target);
+        if (a == b) continue;
+        if (a == 0)
+          node[static_cast<size_t>(b)] = a;
+        else
+          node[static_cast<size_t>(a)] = b;
+      }
+    }
+    for (int v = 0; v < g.nodeCount(); ++v) node[static_cast<size_t>(v)] = root(v);
+  }
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const BehaviorState& st = state_[i];
     if (st.dropped) continue;
-    int b = static_cast<int>(i);
-    st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(b));
-    const int owner = owners_.internal(b);
+    const int owner = owners_.internal(static_cast<int>(i));
     int from = st.first_node;
-    for (const Segment& s : segments(b)) {
-      g.addEdge(from, from + 1, s.min_s, owner);
-      if (s.max_s < 1e8) g.addEdge(from + 1, from, -s.max_s, owner);
+    for (const Segment& s : segments(static_cast<int>(i))) {
+      const int a = nodeFor(from), b = nodeFor(from + 1);
+      g.addEdge(a, b, s.min_s, owner);
+      if (s.max_s < 1e8) g.addEdge(b, a, -s.max_s, owner);
       ++from;
     }
   }
@@ -475,17 +537,10 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
     const ResolvedBinding* resolved = x_.bindings.data() + state_[i].first_binding;
     for (const auto& bind : b_.behaviors[i].syncs) {
       const ResolvedBinding& r = *resolved++;
-      const int own = state_[i].first_node + r.own_key;
-      int target = 0;
-      double offset = bind.ref.offset_s;
-      if (r.target == ResolvedBinding::kAtStart) {
-        target = origin_;
-      } else if (r.target == ResolvedBinding::kExternal) {
-        offset += r.absolute;
-      } else {
-        target = state_[static_cast<size_t>(r.target)].first_node + r.target_key;
-      }
-      g.addEquality(own, target, offset, owners_.binding(b));
+      double offset = 0.0;
+      const int target = targetOf(r, bind, offset);
+      if (mergeable(r, offset)) continue;  // one node already
+      g.addEquality(nodeFor(state_[i].first_node + r.own_key), nodeFor(target), offset, owners_.binding(b));
     }
   }
   for (size_t c = 0; c < b_.constraints.size(); ++c) {
@@ -494,10 +549,29 @@ void BlockSolver::buildHard(ConstraintGraph& g) {
       double offset = r.offset_s;
       const int n = nodeOf(r, offset);
       if (n < 0) return false;
-      out_term = {n, offset};
+      out_term = {nodeFor(n), offset};
       return true;
     });
   }
+}
+
+bool BlockSolver::solveHard(ConstraintGraph& g, bool& speech_on) {
+  for (bool merge : {true, false}) {
+    if (merge && !ctx_.merge_bound_points) continue;
+    g.reset();
+    buildHard(g, merge);
+    declareSoft(g);
+    // Speech defaults almost always fit (speech stretches, what is tied to it follows): solve
+    // with them at once, and only when that fails without them, as the tiers would.
+    std::vector<int>& speech = x_.soft;
+    speech.clear();
+    if (!ctx_.one_default_at_a_time)
+      for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
+    speech_on = !speech.empty() && g.solveWith(speech);
+    if (speech_on || g.solve()) return true;
+    work_ += g.work();
+  }
+  return false;
 }
 
 // The edges of constraint c; resolve maps a reference to a node of g and an offset.
@@ -549,7 +623,7 @@ void BlockSolver::declareSoft(ConstraintGraph& g) {
       Segment* const end = seg + (st.key_count - 1);
       const int owner = owners_.internal(static_cast<int>(i));
       for (int from = st.first_node; seg != end; ++seg, ++from)
-        if (seg->tier == tier) seg->soft_edge = g.addSoftEquality(from + 1, from, seg->default_s, owner);
+        if (seg->tier == tier) seg->soft_edge = g.addSoftEquality(nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
     }
     tier_end_edge_[tier] = g.edgeCount();
   }
@@ -573,11 +647,12 @@ double BlockSolver::output(const std::vector<double>& t, BlockPlan& out) const {
     pb->ir_index = static_cast<int>(i);
     pb->first_sync = static_cast<uint32_t>(sync - out.syncs.data());
     pb->sync_count = st.key_count;
-    const double* times = t.data() + st.first_node;
+    const int* node = x_.node.data() + st.first_node;
     for (uint32_t k = 0; k < st.key_count; ++k, ++sync) {
+      const double time = t[static_cast<size_t>(node[k])];
       sync->key = names[st.first_key + k];
-      sync->time_s = times[k];
-      end = std::max(end, times[k]);
+      sync->time_s = time;
+      end = std::max(end, time);
     }
     ++pb;
   }
@@ -842,11 +917,13 @@ bool BlockSolver::channelConflicts(const std::vector<double>& t) {
   for (size_t i = 0; i < state_.size(); ++i) {
     const auto& bi = b_.behaviors[i];
     if (state_[i].dropped || bi.type != BehaviorType::Gaze) continue;
-    double si = t[state_[i].first_node], ei = t[state_[i].first_node + state_[i].key_count - 1];
+    const int first_i = state_[i].first_node, last_i = first_i + static_cast<int>(state_[i].key_count) - 1;
+    double si = t[static_cast<size_t>(nodeFor(first_i))], ei = t[static_cast<size_t>(nodeFor(last_i))];
     for (size_t j = 0; j < i; ++j) {
       const auto& bj = b_.behaviors[j];
       if (state_[j].dropped || bj.type != BehaviorType::Gaze || bj.character != bi.character) continue;
-      double sj = t[state_[j].first_node], ej = t[state_[j].first_node + state_[j].key_count - 1];
+      const int first_j = state_[j].first_node, last_j = first_j + static_cast<int>(state_[j].key_count) - 1;
+      double sj = t[static_cast<size_t>(nodeFor(first_j))], ej = t[static_cast<size_t>(nodeFor(last_j))];
       if (std::min(ei, ej) - std::max(si, sj) > 1e-6) {
         drop(static_cast<int>(i), BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, bi.pos,
              bi.id + " overlaps " + bj.id + " on the same channel; " + bi.id + " dropped");
@@ -867,18 +944,8 @@ bool BlockSolver::run(BlockPlan& out) {
     if (required_dropped_) return failRequired();
     // One graph per thread, reused block after block so its buffers keep their capacity.
     ConstraintGraph& g = x_.graph;
-    g.reset();
-    buildHard(g);
-    declareSoft(g);
-    // Speech defaults almost always fit (speech stretches, what is tied to it follows): solve
-    // with them at once, and only when that fails without them, as the tiers would.
-    std::vector<int>& speech = x_.soft;
-    speech.clear();
-    if (!ctx_.one_default_at_a_time)
-      for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
-    const bool speech_on = !speech.empty() && g.solveWith(speech);
-    if (!speech_on && !g.solve()) {
-      work_ += g.work();
+    bool speech_on = false;
+    if (!solveHard(g, speech_on)) {
       if (!self_checked) {
         self_checked = true;
         if (breakLocalConflicts()) continue;

@@ -33,6 +33,10 @@ struct BlockContext {
   // shortcuts (speech defaults in the hard solve, tiers at once, mayFit()). That is the
   // definition of which defaults are kept; tests check the fast path against it.
   bool one_default_at_a_time = false;
+  // Points bound to another point of the block with no offset share one graph node (the same
+  // system with fewer edges). Off: each point its own node, as the markup names them; tests
+  // check that both give the same plans.
+  bool merge_bound_points = true;
 };
 
 // Fills out (behaviours, syncs, planned_end_s relative to the block start in planned_end_s).

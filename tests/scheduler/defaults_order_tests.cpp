@@ -158,7 +158,8 @@ bool samePlan(const Result& a, const Result& b) {
   return true;
 }
 
-Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a_time) {
+Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a_time, bool merge = true,
+                markup::Diagnostics* diagnostics = nullptr) {
   static scheduler::TextSpeechModel speech;
   static scheduler::Scene scene = scheduler::defaultScene();
   scheduler::BlockContext ctx;
@@ -166,10 +167,53 @@ Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a
   ctx.scene = &scene;
   ctx.file = "random.bml";
   ctx.one_default_at_a_time = one_at_a_time;
+  ctx.merge_bound_points = merge;
   Result r;
   markup::Diagnostics ignored;
-  r.ok = scheduler::scheduleBlock(block, ctx, r.plan, ignored);
+  r.ok = scheduler::scheduleBlock(block, ctx, r.plan, diagnostics ? *diagnostics : ignored);
   return r;
+}
+
+// What the scheduler reported, in order.
+std::vector<std::string> lines(const markup::Diagnostics& d) {
+  std::vector<std::string> out;
+  for (const auto& item : d.items()) out.push_back(markup::formatDiagnostic(item));
+  return out;
+}
+
+// Merged bound points (BlockContext::merge_bound_points) give the same plan and the same
+// reports, conflicts included, as one node per point.
+void checkMergeChangesNothing(const std::shared_ptr<const markup::Block>& block) {
+  markup::Diagnostics merged_diags, plain_diags;
+  const Result merged = schedule(block, false, true, &merged_diags);
+  const Result plain = schedule(block, false, false, &plain_diags);
+  CHECK(samePlan(merged, plain));
+  CHECK(lines(merged_diags) == lines(plain_diags));
+}
+
+// Calls check on every block of every BML document in tests/data (cross-block references left
+// unresolved, the same way in every run); returns how many there were.
+template <class Check>
+int forEachTestBlock(Check check) {
+  int blocks = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(ANIMA_TEST_DATA)) {
+    const auto ext = entry.path().extension();
+    if (!entry.is_regular_file() || (ext != ".bml" && ext != ".xml")) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    markup::Diagnostics ignored;
+    markup::ReadOptions options;
+    options.file = entry.path().string();
+    markup::Document doc = markup::readDocument(bytes.str(), options, ignored);
+    for (auto& b : doc.blocks) {
+      auto block = std::make_shared<const markup::Block>(std::move(b));
+      INFO(entry.path().string() << " block " << block->id);
+      check(block);
+      ++blocks;
+    }
+  }
+  return blocks;
 }
 
 }  // namespace
@@ -195,27 +239,27 @@ TEST_CASE("fastPathKeepsTheDefaultsThatTryingEachAloneKeeps") {
 }
 
 TEST_CASE("fastPathKeepsTheDefaultsThatTryingEachAloneKeepsInTheTestDocuments") {
-  // Every block of every BML document in tests/data (cross-block references left unresolved,
-  // the same way in both runs).
-  int blocks = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(ANIMA_TEST_DATA)) {
-    const auto ext = entry.path().extension();
-    if (!entry.is_regular_file() || (ext != ".bml" && ext != ".xml")) continue;
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    markup::Diagnostics ignored;
-    markup::ReadOptions options;
-    options.file = entry.path().string();
-    markup::Document doc = markup::readDocument(bytes.str(), options, ignored);
-    for (auto& b : doc.blocks) {
-      auto block = std::make_shared<const markup::Block>(std::move(b));
-      INFO(entry.path().string() << " block " << block->id);
-      CHECK(samePlan(schedule(block, false), schedule(block, true)));
-      ++blocks;
-    }
-  }
+  const int blocks = forEachTestBlock([](const std::shared_ptr<const markup::Block>& block) {
+    CHECK(samePlan(schedule(block, false), schedule(block, true)));
+  });
   CHECK(blocks > 100);
+}
+
+TEST_CASE("mergedBoundPointsScheduleAsOneNodePerPoint") {
+  Pick p{std::mt19937(1212)};
+  int merged_any = 0;
+  for (int n = 0; n < 5000; ++n) {
+    auto block = std::make_shared<const markup::Block>(randomBlock(p));
+    INFO("block " << n << " of the random sequence");
+    checkMergeChangesNothing(block);
+    for (const auto& b : block->behaviors)
+      for (const auto& bind : b.syncs) merged_any += bind.ref.offset_s == 0.0 && !bind.ref.behavior.empty() ? 1 : 0;
+  }
+  CHECK(merged_any > 1000);  // the sequence has points to merge
+}
+
+TEST_CASE("mergedBoundPointsScheduleAsOneNodePerPointInTheTestDocuments") {
+  CHECK(forEachTestBlock(checkMergeChangesNothing) > 100);
 }
 
 }  // TEST_SUITE
