@@ -23,13 +23,15 @@ void ConstraintGraph::reset() {
   latest_.clear();
   dist_.clear();
   pred_edge_.clear();
+  relax_count_.clear();
+  unbounded_.clear();
   cycle_owners_.clear();
   addNode();
 }
 
 int ConstraintGraph::addNodes(int count, int owner) {
   const int first = nodes_;
-  for (int v = first; v < first + count; ++v) nodes_v_.push_back({-1, -1, -1, -1, 0, owner, true, v, 0.0});
+  nodes_v_.insert(nodes_v_.end(), static_cast<size_t>(count), Node{-1, -1, -1, -1, owner, -1, 0.0});
   nodes_ += count;
   latest_.insert(latest_.end(), static_cast<size_t>(count), std::numeric_limits<double>::infinity());
   const size_t words = static_cast<size_t>((nodes_ + 63) >> 6);
@@ -40,12 +42,19 @@ int ConstraintGraph::addNodes(int count, int owner) {
   return first;
 }
 
-bool ConstraintGraph::predecessorsLoop(int node, int max_steps) {
+bool ConstraintGraph::predecessorsLoop(int node, int max_steps, uint64_t& work) const {
+  const int* const pred = pred_edge_.data();
+  const Edge* const edges = edges_.data();
   int v = node;
   for (int i = 0; i <= max_steps; ++i) {
-    ++work_;
-    v = predecessor(v, nullptr);
-    if (v < 0) return false;
+    ++work;
+    const int pe = pred[v];
+    if (pe == kFromStart) {
+      v = 0;
+    } else {
+      if (pe < 0) return false;
+      v = edges[pe].from;
+    }
     if (v == node) return true;
   }
   return false;
@@ -68,31 +77,38 @@ void ConstraintGraph::clearQueues() {
 }
 
 bool ConstraintGraph::solve() {
-  dist_.resize(static_cast<size_t>(nodes_));
-  pred_edge_.resize(static_cast<size_t>(nodes_));
-  dist_[0] = 0.0;
-  pred_edge_[0] = -1;
+  const size_t n = static_cast<size_t>(nodes_);
+  dist_.resize(n);
+  pred_edge_.resize(n);
+  relax_count_.resize(n);
   clearQueues();
-  push(pass_, pass_lo_, pass_hi_, 0);
   // The bounds t >= t[0] as if node 0 had been scanned first: each bounded node is at 0 and
   // waits in the first pass. That start is not counted as a raise: a point raised once more
-  // by its own chain is not suspect.
-  for (int v = 1; v < nodes_; ++v) {
-    const bool bounded = nodes_v_[static_cast<size_t>(v)].bounded;
-    dist_[static_cast<size_t>(v)] = bounded ? 0.0 : kUnset;
-    pred_edge_[static_cast<size_t>(v)] = bounded ? kFromStart : -1;
-    if (bounded) pass_[static_cast<size_t>(v >> 6)] |= uint64_t{1} << (v & 63);
+  // by its own chain is not suspect. Most nodes are bounded: set all, then undo the others.
+  std::fill(dist_.begin(), dist_.end(), 0.0);
+  std::fill(pred_edge_.begin(), pred_edge_.end(), kFromStart);
+  const size_t words = (n + 63) >> 6;
+  std::fill(pass_.begin(), pass_.begin() + static_cast<std::ptrdiff_t>(words), ~uint64_t{0});
+  if ((n & 63) != 0) pass_[words - 1] = (uint64_t{1} << (n & 63)) - 1;
+  for (int v : unbounded_) {
+    dist_[static_cast<size_t>(v)] = kUnset;
+    pred_edge_[static_cast<size_t>(v)] = -1;
+    pass_[static_cast<size_t>(v >> 6)] &= ~(uint64_t{1} << (v & 63));
   }
-  pass_hi_ = (nodes_ - 1) >> 6;  // node 0 is queued: the range starts at word 0
+  dist_[0] = 0.0;
+  pass_[0] |= 1;
+  pass_lo_ = 0;
+  pass_hi_ = static_cast<int>(words) - 1;
   watched_ = -1;
   bool ok = run(false, true);
-  // Raised nodes were counted (relax_count); reset them for the next run.
-  for (Node& n : nodes_v_) n.relax_count = 0;
+  // Raised nodes were counted; reset them for the next run.
+  std::fill(relax_count_.begin(), relax_count_.end(), 0);
   if (!ok) return false;
   computeLatest();
-  // Nodes nothing reaches are unconstrained: place them at the block start.
-  for (auto& d : dist_)
-    if (d == kUnset) d = 0.0;
+  // Nodes nothing reaches are unconstrained: place them at the block start. Only an unbounded
+  // node can be unreached.
+  for (int v : unbounded_)
+    if (dist_[static_cast<size_t>(v)] == kUnset) dist_[static_cast<size_t>(v)] = 0.0;
   return true;
 }
 
@@ -140,16 +156,23 @@ void ConstraintGraph::computeLatest() {
 int ConstraintGraph::find(int node, double& offset) {
   // The root and node's offset to it, summed up the path; then every node on the path is
   // hung directly below the root with its own offset to it (full compression), so the next
-  // find from any of them is one step.
-  double sum = 0.0;
-  int root = node;
-  while (nodes_v_[static_cast<size_t>(root)].group != root) {
-    sum += nodes_v_[static_cast<size_t>(root)].group_off;
-    root = nodes_v_[static_cast<size_t>(root)].group;
+  // find from any of them is one step. A root, or a node right below one, has nothing to hang.
+  Node* const nodes = nodes_v_.data();
+  const int parent = nodes[node].group;
+  if (parent < 0) {
+    offset = 0.0;
+    return node;
+  }
+  double sum = 0.0 + nodes[node].group_off;  // 0.0 + : as the sum of a longer path starts
+  int root = parent;
+  while (nodes[root].group >= 0) {
+    sum += nodes[root].group_off;
+    root = nodes[root].group;
   }
   offset = sum;
+  if (root == parent) return root;
   for (int v = node; v != root;) {
-    Node& n = nodes_v_[static_cast<size_t>(v)];
+    Node& n = nodes[v];
     const int next = n.group;
     const double own = n.group_off;
     n.group = root;
@@ -170,16 +193,14 @@ void ConstraintGraph::unite(int a, int b, double offset_s) {
 }
 
 bool ConstraintGraph::mayFit(int soft_edge) {
-  // Edge soft_edge is b->a with weight offset, for t[a] == t[b] + offset.
-  const int a = edges_[static_cast<size_t>(soft_edge)].to, b = edges_[static_cast<size_t>(soft_edge)].from;
+  // Edge soft_edge is b->a with weight offset, for t[a] == t[b] + offset; the next edge is a->b.
+  const Edge* const e = &edges_[static_cast<size_t>(soft_edge)];
+  const int a = e[0].to, b = e[0].from;
   double oa = 0.0, ob = 0.0;
-  if (find(a, oa) == find(b, ob) && std::abs(oa - ob - edges_[static_cast<size_t>(soft_edge)].weight) > kEps)
-    return false;
-  for (int e = soft_edge; e < soft_edge + 2; ++e) {
-    const size_t i = static_cast<size_t>(e);
-    if (dist_[static_cast<size_t>(edges_[i].from)] + edges_[i].weight > latest_[static_cast<size_t>(edges_[i].to)] + kEps) return false;
-  }
-  return true;
+  if (find(a, oa) == find(b, ob) && std::abs(oa - ob - e[0].weight) > kEps) return false;
+  const double* const dist = dist_.data();
+  const double* const latest = latest_.data();
+  return !(dist[b] + e[0].weight > latest[a] + kEps) && !(dist[a] + e[1].weight > latest[b] + kEps);
 }
 
 void ConstraintGraph::link(std::span<const int> soft_equalities) {
@@ -217,6 +238,7 @@ bool ConstraintGraph::solveWith(std::span<const int> soft_equalities) {
 bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cycle) {
   dist_.resize(static_cast<size_t>(nodes_), 0.0);
   pred_edge_.resize(static_cast<size_t>(nodes_), -1);
+  relax_count_.resize(static_cast<size_t>(nodes_));
   // Most added constraints already hold in the current solution: nothing to do.
   int seeds = 0, seed = -1;
   link(soft_equalities);
@@ -237,8 +259,12 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
     watched_ = soft_equalities.size() == 1 && seeds == 1 ? seed : -1;
     undo_.clear();
     ok = run(true, want_cycle);
-    // Every raised node is in the undo log: reset its count there instead of over all nodes.
-    for (const Undo& u : undo_) nodes_v_[static_cast<size_t>(u.node)].relax_count = 0;
+    // Every raised node is in the undo log: reset its count there, or over all nodes when
+    // that is shorter.
+    if (undo_.size() * 4 < static_cast<size_t>(nodes_))
+      for (const Undo& u : undo_) relax_count_[static_cast<size_t>(u.node)] = 0;
+    else
+      std::fill(relax_count_.begin(), relax_count_.end(), 0);
   }
   if (ok) {
     for (int first : soft_equalities) unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from, edges_[static_cast<size_t>(first)].weight);
@@ -253,36 +279,6 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   return false;
 }
 
-template <bool kRecordUndo, bool kWantCycle>
-inline bool ConstraintGraph::relax(int e, int u, double du) {
-  const size_t i = static_cast<size_t>(e);
-  const int to = edges_[i].to;
-  const double cand = du + edges_[i].weight;
-  double& dt = dist_[static_cast<size_t>(to)];
-  if (cand <= dt + kEps) return true;
-  if constexpr (kRecordUndo) undo_.push_back({to, dt, pred_edge_[static_cast<size_t>(to)]});
-  dt = cand;
-  pred_edge_[static_cast<size_t>(to)] = e;
-  const int count = ++nodes_v_[static_cast<size_t>(to)].relax_count;
-  // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short (most
-  // conflicts are small cycles), later ones walk the whole graph. A long chain, whose nodes are
-  // raised twice as the pass settles, then costs O(1) per raise, not O(chain).
-  const bool suspicious = count >= 2 && (count & (count - 1)) == 0;
-  // The pin test needs no cycle: only when the caller does not want one named.
-  const bool pinned = !kWantCycle && (cand > latest_[static_cast<size_t>(to)] + kEps || to == watched_);
-  if ((to == 0 && cand > kEps) || pinned ||
-      (suspicious && predecessorsLoop(to, count == 2 ? std::min(nodes_, 64) : nodes_))) {
-    if constexpr (kWantCycle) extractCycle(to);
-    return false;
-  }
-  if (queued(to)) return true;
-  if (to > u)
-    push(pass_, pass_lo_, pass_hi_, to);
-  else
-    push(next_pass_, next_lo_, next_hi_, to);
-  return true;
-}
-
 // Relaxation in passes over the nodes in index order (Yen 1970): nodes are created in document
 // order and most edges point forward, so a chain of behaviours settles in one pass where a FIFO
 // queue needs one pass per link. A node raised behind the current one waits for the next pass;
@@ -292,43 +288,96 @@ bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
   return want_cycle ? runIn<false, true>() : runIn<false, false>();
 }
 
+// The loop works on local copies of the arrays, queue bounds and work count, written back
+// before anything else reads them.
 template <bool kRecordUndo, bool kWantCycle>
 bool ConstraintGraph::runIn() {
   cycle_owners_.clear();
-  for (int pass = 0; pass_lo_ <= pass_hi_; ++pass) {
-    if (pass > nodes_) {
-      if (kWantCycle) extractCycle(pass_lo_ * 64 + std::countr_zero(pass_[static_cast<size_t>(pass_lo_)]));
-      clearQueues();
-      return false;
-    }
-    // pass_hi_ grows while the pass runs: a raised node ahead of the cursor joins this pass.
-    for (int w = pass_lo_; w <= pass_hi_; ++w) {
-      uint64_t& word = pass_[static_cast<size_t>(w)];
+  const Edge* const edges = edges_.data();
+  const Node* const nodes = nodes_v_.data();
+  double* const dist = dist_.data();
+  int* const pred = pred_edge_.data();
+  int* const count = relax_count_.data();
+  const double* const latest = latest_.data();
+  const int n = nodes_, watched = watched_, words = static_cast<int>(pass_.size());
+  uint64_t work = work_;
+  int lo = pass_lo_, hi = pass_hi_, next_lo = next_lo_, next_hi = next_hi_;
+  auto stop = [&](int node) {
+    work_ = work;
+    pass_lo_ = lo;
+    pass_hi_ = hi;
+    next_lo_ = next_lo;
+    next_hi_ = next_hi;
+    if (node >= 0) extractCycle(node);
+    clearQueues();
+    return false;
+  };
+  for (int pass = 0; lo <= hi; ++pass) {
+    uint64_t* const cur = pass_.data();
+    uint64_t* const next = next_pass_.data();
+    if (pass > n) return stop(kWantCycle ? lo * 64 + std::countr_zero(cur[lo]) : -1);
+    // hi grows while the pass runs: a raised node ahead of the cursor joins this pass.
+    for (int w = lo; w <= hi; ++w) {
+      uint64_t& word = cur[w];
       while (word != 0) {
         const int u = w * 64 + std::countr_zero(word);
         word &= word - 1;
-        const double du = dist_[static_cast<size_t>(u)];
+        const double du = dist[u];
         if (du == kUnset) continue;
-        for (int e = nodes_v_[static_cast<size_t>(u)].head; e >= 0; e = edges_[static_cast<size_t>(e)].next) {
-          ++work_;
-          if (!relax<kRecordUndo, kWantCycle>(e, u, du)) {
-            clearQueues();
+        // Relaxes edge e out of u; false when the system is certainly infeasible.
+        auto relax = [&](int e) {
+          const int to = edges[e].to;
+          const double cand = du + edges[e].weight;
+          double& dt = dist[to];
+          if (cand <= dt + kEps) return true;
+          if constexpr (kRecordUndo) undo_.push_back({to, dt, pred[to]});
+          dt = cand;
+          pred[to] = e;
+          const int c = ++count[to];
+          // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short
+          // (most conflicts are small cycles), later ones walk the whole graph. A long chain,
+          // whose nodes are raised twice as the pass settles, then costs O(1) per raise, not
+          // O(chain).
+          const bool suspicious = c >= 2 && (c & (c - 1)) == 0;
+          // The pin test needs no cycle: only when the caller does not want one named.
+          const bool pinned = !kWantCycle && (cand > latest[to] + kEps || to == watched);
+          if ((to == 0 && cand > kEps) || pinned ||
+              (suspicious && predecessorsLoop(to, c == 2 ? std::min(n, 64) : n, work)))
             return false;
+          const int tw = to >> 6;
+          const uint64_t bit = uint64_t{1} << (to & 63);
+          if (((cur[tw] | next[tw]) & bit) != 0) return true;
+          if (to > u) {
+            cur[tw] |= bit;
+            if (tw > hi) hi = tw;
+          } else {
+            next[tw] |= bit;
+            if (tw < next_lo) next_lo = tw;
+            if (tw > next_hi) next_hi = tw;
           }
+          return true;
+        };
+        for (int e = nodes[u].head; e >= 0; e = edges[e].next) {
+          ++work;
+          if (!relax(e)) return stop(kWantCycle ? edges[e].to : -1);
         }
-        for (int e = nodes_v_[static_cast<size_t>(u)].soft_head; e >= 0; e = edges_[static_cast<size_t>(e)].next) {
-          ++work_;
-          if (!relax<kRecordUndo, kWantCycle>(e, u, du)) {
-            clearQueues();
-            return false;
-          }
+        for (int e = nodes[u].soft_head; e >= 0; e = edges[e].next) {
+          ++work;
+          if (!relax(e)) return stop(kWantCycle ? edges[e].to : -1);
         }
       }
     }
-    nextPass();
+    std::swap(pass_, next_pass_);
+    lo = next_lo;
+    hi = next_hi;
+    next_lo = words;
+    next_hi = -1;
   }
-  pass_lo_ = static_cast<int>(pass_.size());
+  work_ = work;
+  pass_lo_ = words;
   pass_hi_ = -1;
+  next_lo_ = next_lo;
+  next_hi_ = next_hi;
   return true;
 }
 

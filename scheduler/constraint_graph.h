@@ -83,7 +83,8 @@ class ConstraintGraph {
     int pred;
   };
   int add(bool bounded, int owner) {
-    nodes_v_.push_back({-1, -1, -1, -1, 0, owner, bounded, nodes_, 0.0});
+    nodes_v_.push_back({-1, -1, -1, -1, owner, -1, 0.0});
+    if (!bounded) unbounded_.push_back(nodes_);
     latest_.push_back(std::numeric_limits<double>::infinity());
     if ((nodes_ & 63) == 0 && pass_.size() <= static_cast<size_t>(nodes_ >> 6)) {
       pass_.push_back(0);
@@ -126,10 +127,9 @@ class ConstraintGraph {
   // run() compiled per mode: the tests of the two flags leave the relaxation loop.
   template <bool kRecordUndo, bool kWantCycle>
   bool runIn();
-  // Relaxes edge e out of a node at du; false when the system is certainly infeasible.
-  template <bool kRecordUndo, bool kWantCycle>
-  bool relax(int e, int u, double du);
-  bool predecessorsLoop(int node, int max_steps);
+  // Whether walking at most max_steps + 1 predecessors from node comes back to it; each step
+  // counts as work.
+  bool predecessorsLoop(int node, int max_steps, uint64_t& work) const;
   // Predecessor of node in the current solution and the owner of the edge from it; -1 when
   // there is none. kFromStart in pred_edge_ stands for the bound t >= t[0] of addNode(owner).
   static constexpr int kFromStart = -2;
@@ -172,10 +172,8 @@ class ConstraintGraph {
     int head, tail;  // out list (hard edges)
     int soft_head;   // soft edges that are on
     int in_head;     // incoming hard edges
-    int relax_count;
     int bound_owner;   // owner of t >= t[0] (addNode(owner))
-    bool bounded;      // has t >= t[0]
-    int group;         // union-find parent (rigid groups)
+    int group;         // union-find parent (rigid groups), -1 at a root
     double group_off;  // t[node] - t[group]
   };
   std::vector<Edge> edges_;
@@ -185,6 +183,10 @@ class ConstraintGraph {
   // infeasible at once, with no need to find the cycle.
   std::vector<double> latest_;
   std::vector<int> pred_edge_;
+  // Per node, raises in the current run(); all zero between runs.
+  std::vector<int> relax_count_;
+  // The nodes made without the bound t >= t[0] (node 0 among them), in index order.
+  std::vector<int> unbounded_;
   std::vector<uint64_t> pass_, next_pass_;
   int pass_lo_ = 0, pass_hi_ = -1, next_lo_ = 0, next_hi_ = -1;
   std::vector<Undo> undo_;
