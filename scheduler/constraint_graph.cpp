@@ -322,8 +322,8 @@ bool ConstraintGraph::runIn() {
       while (word != 0) {
         const int u = w * 64 + std::countr_zero(word);
         word &= word - 1;
+        // Never kUnset: only a raised node, node 0 or a bounded node (at 0) is queued.
         const double du = dist[u];
-        if (du == kUnset) continue;
         // Relaxes edge e out of u; false when the system is certainly infeasible.
         auto relax = [&](int e) {
           const int to = edges[e].to;
