@@ -2,6 +2,7 @@
 // scheduler's rules (holds stretch, defaults kept, conflicts drop the fewest behaviours).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -167,6 +168,92 @@ TEST_CASE("constraintGraphRigidGroupOffsetsHoldThroughDeepUnions") {
   REQUIRE(g.solve());
   CHECK(g.mayFit(f_agrees));
   CHECK_FALSE(g.mayFit(f_disagrees));
+}
+
+TEST_CASE("constraintGraphPlacesUnboundedPointsAcrossQueueWords") {
+  // 150 nodes span three words of the pass queues; every seventh is made without the bound
+  // t >= 0 (7, 63, 70, 126, 147 among them), the others with it. The last node (in the last,
+  // partial word) starts queued like any bounded node and raises node 1 in the next pass.
+  ConstraintGraph g;
+  for (int v = 1; v < 150; ++v) CHECK((v % 7 == 0 ? g.addNode() : g.addNode(v)) == v);
+  g.addEdge(148, 149, 0.5, 1);  // 149 >= 0.5
+  g.addEdge(149, 1, 2.0, 1);    // 1 >= 2.5
+  g.addEdge(2, 7, -1.5, 2);     // 7 is reached from a point at 0: it may start before the block
+  g.addEdge(126, 127, 1.0, 3);  // 126 is never reached: 127 stays at its own bound
+  REQUIRE(g.solve());
+  CHECK(g.times()[0] == 0.0);
+  CHECK(g.times()[149] == doctest::Approx(0.5));
+  CHECK(g.times()[1] == doctest::Approx(2.5));
+  CHECK(g.times()[7] == doctest::Approx(-1.5));
+  for (int v : {14, 63, 70, 126, 147}) CHECK(g.times()[v] == 0.0);  // unreached: at the start
+  CHECK(g.times()[127] == 0.0);
+  CHECK(g.times()[148] == 0.0);
+}
+
+TEST_CASE("constraintGraphCountsRaisesPerRun") {
+  // b is raised once by solve() and once more by enable(). A point raised for the second time
+  // in one run has its predecessors walked (a loop there is a positive cycle); raises of an
+  // earlier run must not count, or the enable below would walk b, a, 0 as well.
+  ConstraintGraph g;
+  const int a = g.addNode(0), b = g.addNode(0);
+  g.addEdge(a, b, 1.0, 0);                       // b >= a + 1
+  const int at2 = g.addSoftEquality(a, 0, 2.0, 1);  // a == 2
+  REQUIRE(g.solve());
+  CHECK(g.times()[b] == doctest::Approx(1.0));
+  CHECK(g.work() == 1);  // a -> b
+  const int on[1] = {at2};
+  REQUIRE(g.enable(on));
+  CHECK(g.times()[b] == doctest::Approx(3.0));
+  CHECK(g.work() == 1 + 3);  // 0 -> a, a -> b, a -> 0: edges scanned, no predecessor walked
+}
+
+TEST_CASE("constraintGraphReusedAfterResetSolvesAsAFreshOne") {
+  // A graph reused after failed solves and failed enables (raise counts, queues and the undo
+  // log left mid-run) must give exactly what a fresh graph gives: times, work, cycles, tests.
+  struct Outcome {
+    std::vector<bool> results;
+    std::vector<double> times;
+    std::vector<int> cycle;
+    uint64_t work = 0;
+  };
+  auto play = [](ConstraintGraph& g, int size) {
+    Outcome out;
+    std::vector<int> soft;
+    for (int i = 0; i < size; ++i) {
+      const int first = g.addNodes(3, i);
+      g.addEdge(first, first + 1, 0.2, i);
+      g.addEdge(first + 1, first + 2, 0.3, i);
+      g.addEdge(first + 2, first, -2.0, i);  // a behaviour lasts 2 s at most
+      if (i > 0) g.addEdge(first - 1, first, 0.1 * (i % 3), i);
+      soft.push_back(g.addSoftEquality(first + 1, first, 0.5 + 0.25 * (i % 4), i));
+      soft.push_back(g.addSoftEquality(first + 2, first + 1, 1.6, i));  // too long with the first
+    }
+    out.results.push_back(g.solve());
+    for (size_t k = 0; k < soft.size(); ++k) {
+      out.results.push_back(g.mayFit(soft[k]));
+      out.results.push_back(g.enable(std::span<const int>(&soft[k], 1), k % 3 == 0));
+      out.cycle.insert(out.cycle.end(), g.cycleOwners().begin(), g.cycleOwners().end());
+    }
+    g.addEdge(1, 0, 0.1, 99);  // t[0] >= t[1] + 0.1: the first point before the block start
+    out.results.push_back(g.solve());
+    out.cycle.insert(out.cycle.end(), g.cycleOwners().begin(), g.cycleOwners().end());
+    out.times = g.times();
+    out.work = g.work();
+    return out;
+  };
+  ConstraintGraph fresh;
+  const Outcome want = play(fresh, 30);
+  CHECK(want.results.front());
+  CHECK_FALSE(want.results.back());
+  CHECK(std::find(want.results.begin(), want.results.end(), false) != want.results.end());
+  ConstraintGraph reused;
+  play(reused, 90);  // larger: more queue words than the second play needs
+  reused.reset();
+  const Outcome got = play(reused, 30);
+  CHECK(got.results == want.results);
+  CHECK(got.times == want.times);
+  CHECK(got.cycle == want.cycle);
+  CHECK(got.work == want.work);
 }
 
 TEST_CASE("unconstrainedGestureStartsAtBlockStartWithDefaultPhases") {
