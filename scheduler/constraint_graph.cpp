@@ -23,7 +23,7 @@ void ConstraintGraph::reset() {
   latest_.clear();
   dist_.clear();
   pred_edge_.clear();
-  relax_count_.clear();
+  raise_state_.clear();
   unbounded_.clear();
   cycle_owners_.clear();
   addNode();
@@ -80,29 +80,32 @@ bool ConstraintGraph::solve() {
   const size_t n = static_cast<size_t>(nodes_);
   dist_.resize(n);
   pred_edge_.resize(n);
-  relax_count_.resize(n);
+  raise_state_.resize(n);
   clearQueues();
   // The bounds t >= t[0] as if node 0 had been scanned first: each bounded node is at 0 and
   // waits in the first pass. That start is not counted as a raise: a point raised once more
   // by its own chain is not suspect. Most nodes are bounded: set all, then undo the others.
   std::fill(dist_.begin(), dist_.end(), 0.0);
   std::fill(pred_edge_.begin(), pred_edge_.end(), kFromStart);
+  std::fill(raise_state_.begin(), raise_state_.end(), 1);
   const size_t words = (n + 63) >> 6;
   std::fill(pass_.begin(), pass_.begin() + static_cast<std::ptrdiff_t>(words), ~uint64_t{0});
   if ((n & 63) != 0) pass_[words - 1] = (uint64_t{1} << (n & 63)) - 1;
   for (int v : unbounded_) {
     dist_[static_cast<size_t>(v)] = kUnset;
     pred_edge_[static_cast<size_t>(v)] = -1;
+    raise_state_[static_cast<size_t>(v)] = 0;
     pass_[static_cast<size_t>(v >> 6)] &= ~(uint64_t{1} << (v & 63));
   }
   dist_[0] = 0.0;
+  raise_state_[0] = 1;
   pass_[0] |= 1;
   pass_lo_ = 0;
   pass_hi_ = static_cast<int>(words) - 1;
   watched_ = -1;
   bool ok = run(false, true);
   // Raised nodes were counted; reset them for the next run.
-  std::fill(relax_count_.begin(), relax_count_.end(), 0);
+  std::fill(raise_state_.begin(), raise_state_.end(), 0);
   if (!ok) return false;
   computeLatest();
   // Nodes nothing reaches are unconstrained: place them at the block start. Only an unbounded
@@ -238,7 +241,7 @@ bool ConstraintGraph::solveWith(std::span<const int> soft_equalities) {
 bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cycle) {
   dist_.resize(static_cast<size_t>(nodes_), 0.0);
   pred_edge_.resize(static_cast<size_t>(nodes_), -1);
-  relax_count_.resize(static_cast<size_t>(nodes_));
+  raise_state_.resize(static_cast<size_t>(nodes_));
   // Most added constraints already hold in the current solution: nothing to do.
   int seeds = 0, seed = -1;
   link(soft_equalities);
@@ -248,32 +251,48 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
       const int from = edges_[i].from;
       if (dist_[static_cast<size_t>(from)] + edges_[i].weight > dist_[static_cast<size_t>(edges_[i].to)] + kEps && !queued(from)) {
         push(pass_, pass_lo_, pass_hi_, from);
+        raise_state_[static_cast<size_t>(from)] = 1;
         ++seeds;
         seed = from;
       }
     }
   bool ok = true;
+  // A small graph is copied whole before the run, which costs less than logging each raise;
+  // a large one logs the raises, so that an enable costs what it raises, not the graph's size.
+  const bool copy = nodes_ <= kCopyNodes;
   if (seeds > 0) {
     // One equality with one side violated: every raise descends from that side's target, so a
     // raise of the violated edge's source closes a positive cycle at once.
     watched_ = soft_equalities.size() == 1 && seeds == 1 ? seed : -1;
-    undo_.clear();
-    ok = run(true, want_cycle);
-    // Every raised node is in the undo log: reset its count there, or over all nodes when
-    // that is shorter.
-    if (undo_.size() * 4 < static_cast<size_t>(nodes_))
-      for (const Undo& u : undo_) relax_count_[static_cast<size_t>(u.node)] = 0;
-    else
-      std::fill(relax_count_.begin(), relax_count_.end(), 0);
+    if (copy) {
+      saved_dist_.assign(dist_.begin(), dist_.end());
+      saved_pred_.assign(pred_edge_.begin(), pred_edge_.end());
+      ok = run(false, want_cycle);
+      std::fill(raise_state_.begin(), raise_state_.end(), 0);
+    } else {
+      undo_.clear();
+      ok = run(true, want_cycle);
+      // Every raised node is in the undo log: reset its count there, or over all nodes when
+      // that is shorter.
+      if (undo_.size() * 4 < static_cast<size_t>(nodes_))
+        for (const Undo& u : undo_) raise_state_[static_cast<size_t>(u.node)] = 0;
+      else
+        std::fill(raise_state_.begin(), raise_state_.end(), 0);
+    }
   }
   if (ok) {
     for (int first : soft_equalities) unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from, edges_[static_cast<size_t>(first)].weight);
     return true;
   }
   clearQueues();
-  for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) {
-    dist_[static_cast<size_t>(it->node)] = it->dist;
-    pred_edge_[static_cast<size_t>(it->node)] = it->pred;
+  if (copy) {
+    std::copy(saved_dist_.begin(), saved_dist_.end(), dist_.begin());
+    std::copy(saved_pred_.begin(), saved_pred_.end(), pred_edge_.begin());
+  } else {
+    for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) {
+      dist_[static_cast<size_t>(it->node)] = it->dist;
+      pred_edge_[static_cast<size_t>(it->node)] = it->pred;
+    }
   }
   unlink(soft_equalities);
   return false;
@@ -297,12 +316,17 @@ bool ConstraintGraph::runIn() {
   const Node* const nodes = nodes_v_.data();
   double* const dist = dist_.data();
   int* const pred = pred_edge_.data();
-  int* const count = relax_count_.data();
+  int* const state = raise_state_.data();
   const double* const latest = latest_.data();
   const int n = nodes_, watched = watched_, words = static_cast<int>(pass_.size());
   uint64_t work = work_;
   int lo = pass_lo_, hi = pass_hi_, next_lo = next_lo_, next_hi = next_hi_;
   auto stop = [&](int node) {
+    // The nodes still queued leave the queues.
+    for (int w = lo; w <= hi; ++w)
+      for (uint64_t b = pass_[static_cast<size_t>(w)]; b != 0; b &= b - 1) state[w * 64 + std::countr_zero(b)] &= ~1;
+    for (int w = next_lo; w <= next_hi; ++w)
+      for (uint64_t b = next_pass_[static_cast<size_t>(w)]; b != 0; b &= b - 1) state[w * 64 + std::countr_zero(b)] &= ~1;
     work_ = work;
     pass_lo_ = lo;
     pass_hi_ = hi;
@@ -322,6 +346,7 @@ bool ConstraintGraph::runIn() {
       while (word != 0) {
         const int u = w * 64 + std::countr_zero(word);
         word &= word - 1;
+        state[u] &= ~1;
         // Never kUnset: only a raised node, node 0 or a bounded node (at 0) is queued.
         const double du = dist[u];
         // Relaxes edge e out of u; false when the system is certainly infeasible.
@@ -333,7 +358,9 @@ bool ConstraintGraph::runIn() {
           if constexpr (kRecordUndo) undo_.push_back({to, dt, pred[to]});
           dt = cand;
           pred[to] = e;
-          const int c = ++count[to];
+          const int st = state[to] + 2;
+          state[to] = st;
+          const int c = st >> 1;
           // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short
           // (most conflicts are small cycles), later ones walk the whole graph. A long chain,
           // whose nodes are raised twice as the pass settles, then costs O(1) per raise, not
@@ -344,9 +371,10 @@ bool ConstraintGraph::runIn() {
           if ((to == 0 && cand > kEps) || pinned ||
               (suspicious && predecessorsLoop(to, c == 2 ? std::min(n, 64) : n, work)))
             return false;
+          if ((st & 1) != 0) return true;  // queued
+          state[to] = st | 1;
           const int tw = to >> 6;
           const uint64_t bit = uint64_t{1} << (to & 63);
-          if (((cur[tw] | next[tw]) & bit) != 0) return true;
           if (to > u) {
             cur[tw] |= bit;
             if (tw > hi) hi = tw;

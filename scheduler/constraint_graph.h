@@ -183,13 +183,20 @@ class ConstraintGraph {
   // infeasible at once, with no need to find the cycle.
   std::vector<double> latest_;
   std::vector<int> pred_edge_;
-  // Per node, raises in the current run(); all zero between runs.
-  std::vector<int> relax_count_;
+  // Per node, for run(): twice the raises so far, plus 1 while the node is queued (the bit
+  // tested before a push, so that a raise does not read the two queue words). All zero
+  // between runs.
+  std::vector<int> raise_state_;
   // The nodes made without the bound t >= t[0] (node 0 among them), in index order.
   std::vector<int> unbounded_;
   std::vector<uint64_t> pass_, next_pass_;
   int pass_lo_ = 0, pass_hi_ = -1, next_lo_ = 0, next_hi_ = -1;
   std::vector<Undo> undo_;
+  // enable() on a graph of at most kCopyNodes nodes saves the solution whole instead of
+  // logging raises in undo_.
+  static constexpr int kCopyNodes = 256;
+  std::vector<double> saved_dist_;
+  std::vector<int> saved_pred_;
   std::vector<int> cycle_owners_;
 };
 

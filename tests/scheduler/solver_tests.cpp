@@ -207,6 +207,30 @@ TEST_CASE("constraintGraphCountsRaisesPerRun") {
   CHECK(g.work() == 1 + 3);  // 0 -> a, a -> b, a -> 0: edges scanned, no predecessor walked
 }
 
+TEST_CASE("constraintGraphRestoresSmallAndLargeGraphsAfterAFailedEnable") {
+  // enable() saves a small graph's solution whole and logs a large one's raises: either way a
+  // failed enable leaves the solution exactly as it was, and the next one starts from it.
+  for (int size : {20, 400})
+    for (bool want_cycle : {false, true}) {
+      CAPTURE(size);
+      CAPTURE(want_cycle);
+      ConstraintGraph g;
+      const int first = g.addNodes(size, 0), last = first + size - 1;
+      for (int v = first; v < last; ++v) g.addEdge(v, v + 1, 0.1, 0);
+      g.addEdge(last, 0, -(0.1 * size + 1.0), 1);  // last <= 0.1 * size + 1
+      const int too_long = g.addSoftEquality(first + 1, first, 5.0, 2);
+      const int fits = g.addSoftEquality(first + 1, first, 0.5, 3);
+      REQUIRE(g.solve());
+      const std::vector<double> before = g.times();
+      CHECK_FALSE(g.enable(std::span<const int>(&too_long, 1), want_cycle));
+      CHECK(g.times() == before);
+      CHECK(g.cycleOwners().empty() != want_cycle);
+      REQUIRE(g.enable(std::span<const int>(&fits, 1), want_cycle));
+      CHECK(g.times()[first + 1] == doctest::Approx(0.5));
+      CHECK(g.times()[last] == doctest::Approx(0.5 + 0.1 * (size - 2)));
+    }
+}
+
 TEST_CASE("constraintGraphReusedAfterResetSolvesAsAFreshOne") {
   // A graph reused after failed solves and failed enables (raise counts, queues and the undo
   // log left mid-run) must give exactly what a fresh graph gives: times, work, cycles, tests.
