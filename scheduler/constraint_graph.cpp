@@ -319,6 +319,7 @@ bool ConstraintGraph::runIn() {
   int* const state = raise_state_.data();
   const double* const latest = latest_.data();
   const int n = nodes_, watched = watched_, words = static_cast<int>(pass_.size());
+  const int short_walk = std::min(n, 64);
   uint64_t work = work_;
   int lo = pass_lo_, hi = pass_hi_, next_lo = next_lo_, next_hi = next_hi_;
   auto stop = [&](int node) {
@@ -369,7 +370,7 @@ bool ConstraintGraph::runIn() {
           // The pin test needs no cycle: only when the caller does not want one named.
           const bool pinned = !kWantCycle && (cand > latest[to] + kEps || to == watched);
           if ((to == 0 && cand > kEps) || pinned ||
-              (suspicious && predecessorsLoop(to, c == 2 ? std::min(n, 64) : n, work)))
+              (suspicious && predecessorsLoop(to, c == 2 ? short_walk : n, work)))
             return false;
           if ((st & 1) != 0) return true;  // queued
           state[to] = st | 1;
