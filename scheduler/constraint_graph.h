@@ -193,8 +193,10 @@ class ConstraintGraph {
   int pass_lo_ = 0, pass_hi_ = -1, next_lo_ = 0, next_hi_ = -1;
   std::vector<Undo> undo_;
   // enable() on a graph of at most kCopyNodes nodes saves the solution whole instead of
-  // logging raises in undo_.
-  static constexpr int kCopyNodes = 256;
+  // logging raises in undo_: the copy costs under an instruction per node, while
+  // logging costs a dozen per raise and slows every edge scanned; past this size an enable
+  // that raises a few nodes would pay for the whole graph.
+  static constexpr int kCopyNodes = 128;
   std::vector<double> saved_dist_;
   std::vector<int> saved_pred_;
   std::vector<int> cycle_owners_;
