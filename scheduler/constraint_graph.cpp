@@ -242,16 +242,22 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   dist_.resize(static_cast<size_t>(nodes_), 0.0);
   pred_edge_.resize(static_cast<size_t>(nodes_), -1);
   raise_state_.resize(static_cast<size_t>(nodes_));
-  // Most added constraints already hold in the current solution: nothing to do.
+  // Most added constraints already hold in the current solution: nothing to do. Each edge is
+  // linked (as link() does) and tested in one go; a source already queued is a seed already.
   int seeds = 0, seed = -1;
-  link(soft_equalities);
+  Edge* const edges = edges_.data();
+  Node* const nodes = nodes_v_.data();
+  const double* const dist = dist_.data();
+  int* const state = raise_state_.data();
   for (int first : soft_equalities)
     for (int e = first; e < first + 2; ++e) {
-      const size_t i = static_cast<size_t>(e);
-      const int from = edges_[i].from;
-      if (dist_[static_cast<size_t>(from)] + edges_[i].weight > dist_[static_cast<size_t>(edges_[i].to)] + kEps && !queued(from)) {
+      Edge& edge = edges[e];
+      const int from = edge.from;
+      edge.next = nodes[from].soft_head;
+      nodes[from].soft_head = e;
+      if (dist[from] + edge.weight > dist[edge.to] + kEps && state[from] == 0) {
         push(pass_, pass_lo_, pass_hi_, from);
-        raise_state_[static_cast<size_t>(from)] = 1;
+        state[from] = 1;
         ++seeds;
         seed = from;
       }
