@@ -83,7 +83,8 @@ class ConstraintGraph {
     int pred;
   };
   int add(bool bounded, int owner) {
-    nodes_v_.push_back({-1, -1, -1, -1, 0, owner, bounded, nodes_, 0.0});
+    nodes_v_.push_back({-1, -1, -1, -1, owner, -1, 0.0});
+    if (!bounded) unbounded_.push_back(nodes_);
     latest_.push_back(std::numeric_limits<double>::infinity());
     if ((nodes_ & 63) == 0 && pass_.size() <= static_cast<size_t>(nodes_ >> 6)) {
       pass_.push_back(0);
@@ -126,10 +127,9 @@ class ConstraintGraph {
   // run() compiled per mode: the tests of the two flags leave the relaxation loop.
   template <bool kRecordUndo, bool kWantCycle>
   bool runIn();
-  // Relaxes edge e out of a node at du; false when the system is certainly infeasible.
-  template <bool kRecordUndo, bool kWantCycle>
-  bool relax(int e, int u, double du);
-  bool predecessorsLoop(int node, int max_steps);
+  // Whether walking at most max_steps + 1 predecessors from node comes back to it; each step
+  // counts as work.
+  bool predecessorsLoop(int node, int max_steps, uint64_t& work) const;
   // Predecessor of node in the current solution and the owner of the edge from it; -1 when
   // there is none. kFromStart in pred_edge_ stands for the bound t >= t[0] of addNode(owner).
   static constexpr int kFromStart = -2;
@@ -172,10 +172,8 @@ class ConstraintGraph {
     int head, tail;  // out list (hard edges)
     int soft_head;   // soft edges that are on
     int in_head;     // incoming hard edges
-    int relax_count;
     int bound_owner;   // owner of t >= t[0] (addNode(owner))
-    bool bounded;      // has t >= t[0]
-    int group;         // union-find parent (rigid groups)
+    int group;         // union-find parent (rigid groups), -1 at a root
     double group_off;  // t[node] - t[group]
   };
   std::vector<Edge> edges_;
@@ -185,9 +183,22 @@ class ConstraintGraph {
   // infeasible at once, with no need to find the cycle.
   std::vector<double> latest_;
   std::vector<int> pred_edge_;
+  // Per node, for run(): twice the raises so far, plus 1 while the node is queued (the bit
+  // tested before a push, so that a raise does not read the two queue words). All zero
+  // between runs.
+  std::vector<int> raise_state_;
+  // The nodes made without the bound t >= t[0] (node 0 among them), in index order.
+  std::vector<int> unbounded_;
   std::vector<uint64_t> pass_, next_pass_;
   int pass_lo_ = 0, pass_hi_ = -1, next_lo_ = 0, next_hi_ = -1;
   std::vector<Undo> undo_;
+  // enable() on a graph of at most kCopyNodes nodes saves the solution whole instead of
+  // logging raises in undo_: the copy costs under an instruction per node, while
+  // logging costs a dozen per raise and slows every edge scanned; past this size an enable
+  // that raises a few nodes would pay for the whole graph.
+  static constexpr int kCopyNodes = 128;
+  std::vector<double> saved_dist_;
+  std::vector<int> saved_pred_;
   std::vector<int> cycle_owners_;
 };
 
