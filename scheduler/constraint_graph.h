@@ -92,7 +92,7 @@ class ConstraintGraph {
     }
     return nodes_++;
   }
-  int addPair(int a, int b, double offset_s, int owner, bool soft) {
+  [[gnu::always_inline]] int addPair(int a, int b, double offset_s, int owner, bool soft) {
     int first = add(b, a, offset_s, owner, soft);
     add(a, b, -offset_s, owner, soft);
     return first;
@@ -103,7 +103,7 @@ class ConstraintGraph {
   // linked into its source's soft list only while it is on, newest first, so switching off the
   // edges of a failed enable() is a pop. No adjacency is built and no edge that is off is ever
   // scanned.
-  int add(int from, int to, double weight_s, int owner, bool soft) {
+  [[gnu::always_inline]] int add(int from, int to, double weight_s, int owner, bool soft) {
     const int e = static_cast<int>(edges_.size());
     edges_.push_back({from, to, owner, -1, -1, weight_s});
     if (!soft) {
