@@ -75,7 +75,7 @@ bool looksVienna(pugi::xml_node root) {
   return false;
 }
 
-Composition readComposition(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr) {
+Composition readComposition(BmlContext& ctx, pugi::xml_node el, const AttributeEntry& attr) {
   std::string_view given = attr.value();
   std::string value = normaliseSpace(given);
   std::string upper = toUpper(value);
@@ -84,12 +84,12 @@ Composition readComposition(BmlContext& ctx, pugi::xml_node el, pugi::xml_attrib
   else if (upper == "APPEND") result = Composition::Append;
   else if (upper == "REPLACE") result = Composition::Replace;
   else {
-    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, attr),
+    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.posOfName(attr.name_data, el),
                 "composition \"" + value + "\" is not MERGE, APPEND or REPLACE; block treated as APPEND");
     return Composition::Append;
   }
   if (upper == "BLEND" || value != upper)
-    ctx.rewrite(Rewrite::LowercaseComposition, ctx.src.pos(el, attr),
+    ctx.rewrite(Rewrite::LowercaseComposition, ctx.src.posOfName(attr.name_data, el),
                 "composition values read case-insensitively (\"" + value + "\" -> " +
                     std::string(compositionName(result)) + ")");
   return result;
@@ -122,7 +122,7 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
 class ElementChildren {
  public:
   explicit ElementChildren(pugi::xml_node parent) {
-    for (pugi::xml_node c = parent.first_child(); c; c = c.next_sibling())
+    for (pugi::xml_node c = parent.first_child(); !isNull(c); c = c.next_sibling())
       if (c.type() == pugi::node_element) push(c);
   }
   ElementChildren(const ElementChildren&) = delete;
@@ -189,7 +189,7 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, con
     } else if (is(local, "required")) {
       readChildren(ctx, state, child, ElementChildren(child), true);
     } else if (is(local, "constraint")) {
-      readConstraintElement(ctx, state, child, required);
+      readConstraintElement(ctx, state, child, required, attrs);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
     }
@@ -203,8 +203,9 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   if (const std::string_view dialect = dialectName(ctx.dialect); !dialect.empty()) block.dialect = dialect;
   ctx.block_id = {};
   ctx.character = {};
-  pugi::xml_attribute id_attr = el.attribute("id");
-  std::string id = normaliseSpace(id_attr.value());
+  ElementAttributes attrs;
+  scanAttributes(el, attrs);
+  std::string id = normaliseSpace(attrs.id);
   if (id.empty()) {
     if (!ctx.legacy() || !hasElementChild(el)) {
       ctx.error(BmlWarning::PARSING_FAILURE, block.pos, "<bml> block has no id; block dropped");
@@ -220,32 +221,33 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   block.id = std::move(id);
   ctx.block_id = block.id;
 
-  pugi::xml_attribute composition;
-  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = shortString(a.name());
+  const AttributeEntry* composition = nullptr;
+  for (const AttributeEntry& a : attrs.all()) {
+    const std::string_view name = a.name();
+    const auto apos = [&] { return ctx.src.posOfName(a.name_data, el); };
     if (name == "xmlns" || name.starts_with("xmlns:") || name == "id") continue;
     if (name == "characterId") {
       block.character = a.value();
     } else if (name == "character" && ctx.legacy()) {
       if (!el.attribute("characterId")) block.character = a.value();
-      ctx.rewrite(Rewrite::Character, ctx.src.pos(el, a), "character= read as characterId=");
+      ctx.rewrite(Rewrite::Character, apos(), "character= read as characterId=");
     } else if (name == "composition") {
-      composition = a;
+      composition = &a;
     } else if (name.find(':') != std::string_view::npos) {
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, a),
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
                   "block attribute " + std::string(name) + " is not supported; ignored");
     } else if (ctx.dialect == BmlDialect::Mindmakers &&
                (name == "reaction_type" || name == "reaction_duration" || name == "social_attitude")) {
-      ctx.rewrite(Rewrite::IgnoredAttributes, ctx.src.pos(el, a),
+      ctx.rewrite(Rewrite::IgnoredAttributes, apos(),
                   "Greta attribute " + std::string(name) + " has no BML 1.0 equivalent; ignored");
     } else {
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, a),
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
                   "unknown block attribute " + std::string(name) + "; ignored");
       ctx.out.items().back().code = "UNKNOWN_ATTRIBUTE";
     }
   }
   ctx.character = block.character;
-  if (composition) block.composition = readComposition(ctx, el, composition);
+  if (composition) block.composition = readComposition(ctx, el, *composition);
 
   const ElementChildren children(el);
   block.behaviors.reserve(std::min(children.nodes().size(), kMaxBlockElements));
@@ -283,8 +285,10 @@ bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_vi
 }
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
-  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = shortString(a.name()), value = shortString(a.value());
+  for (pugi::xml_attribute a = el.first_attribute();; a = a.next_attribute()) {
+    const char* const name_data = a.name();
+    if (*name_data == 0) break;  // past the last attribute (a null handle's name is "")
+    const std::string_view name = shortString(name_data), value = shortString(a.value());
     const AttributeEntry entry{name.data(), name.size(), value.data(), value.size()};
     out.add(entry);
     switch (name.empty() ? 0 : name[0]) {

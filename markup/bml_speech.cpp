@@ -111,7 +111,7 @@ struct TextCollector {
 bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
   tc.reserve(ctx.src.sourceSpan(container));
   pugi::xml_node n = container.first_child();
-  while (n) {
+  while (!isNull(n)) {
     bool descend = false;
     const pugi::xml_node_type type = n.type();
     if (type == pugi::node_pcdata || type == pugi::node_cdata) {
@@ -131,8 +131,9 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         const char* time_value = nullptr;
         const char* time_name = nullptr;
         const std::string_view id_name = is_mark ? "name" : "id";
-        for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
+        for (pugi::xml_attribute a = n.first_attribute();; a = a.next_attribute()) {
           const char* const aname = a.name();
+          if (*aname == 0) break;  // past the last attribute (a null handle's name is "")
           const std::string_view name = shortString(aname);
           if (!id_value && sameName(name, id_name)) {
             id_value = a.value();
@@ -178,19 +179,19 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
       }
     }
     if (descend) {
-      if (pugi::xml_node child = n.first_child()) {
+      if (const pugi::xml_node child = n.first_child(); !isNull(child)) {
         n = child;
         continue;
       }
     }
     // Next in document order below container: a sibling, else an ancestor's sibling.
     for (;;) {
-      if (pugi::xml_node next = n.next_sibling()) {
+      if (const pugi::xml_node next = n.next_sibling(); !isNull(next)) {
         n = next;
         break;
       }
       n = n.parent();
-      if (!n || n == container) return true;
+      if (isNull(n) || n == container) return true;
     }
   }
   return true;
@@ -205,11 +206,11 @@ struct SpeechChildren {
 SpeechChildren speechChildren(pugi::xml_node el) {
   SpeechChildren out;
   long best_priority = LONG_MIN;
-  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+  for (pugi::xml_node c = el.first_child(); !isNull(c); c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     const std::string_view local = localName(c.name());
     if (is(local, "text")) {
-      if (!out.text) out.text = c;
+      if (isNull(out.text)) out.text = c;
       continue;
     }
     if (!is(local, "description")) continue;
@@ -243,12 +244,12 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry*
   TextCollector tc;
   const SpeechChildren children = speechChildren(el);
   const pugi::xml_node text_el = children.text;
-  if (pugi::xml_node desc = children.description) {
+  if (const pugi::xml_node desc = children.description; !isNull(desc)) {
     pugi::xml_node speak = desc;
     for (pugi::xml_node c = desc.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element && localName(c.name()) == "speak") speak = c;
     if (!collect(ctx, speak, beh, tc)) return false;
-  } else if (text_el) {
+  } else if (!isNull(text_el)) {
     if (!collect(ctx, text_el, beh, tc)) return false;
   } else if (ctx.legacy()) {
     pugi::xml_attribute text_attr = el.attribute("text");

@@ -244,7 +244,9 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
 bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& out_beh);
 
 // bml_constraints.cpp
-void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required);
+// attrs: the element's attributes, as readChildren scanned them.
+void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
+                           const ElementAttributes& attrs);
 // Checks every reference of the block against its behaviours; drops what cannot be resolved,
 // to a fixed point (a behaviour tied to a dropped one is dropped too). Returns false when the
 // block fails as a whole (something inside <required> was dropped).

@@ -271,8 +271,8 @@ size_t XmlSource::sourceSpan(pugi::xml_node element) const {
   const char* from = element.name();
   if (from < begin || from >= end) return 0;
   pugi::xml_node after;
-  for (pugi::xml_node n = element; n && !after; n = n.parent()) after = n.next_sibling();
-  if (!after) return static_cast<size_t>(end - from);
+  for (pugi::xml_node n = element; !isNull(n) && isNull(after); n = n.parent()) after = n.next_sibling();
+  if (isNull(after)) return static_cast<size_t>(end - from);
   // Parsed in place, a node's name or value points into the buffer, past everything before it.
   const char* to = after.type() == pugi::node_element ? after.name() : after.value();
   return to > from && to <= end ? static_cast<size_t>(to - from) : 0;
