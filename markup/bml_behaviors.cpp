@@ -134,13 +134,13 @@ Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
     if (sameName(p.name, name)) return p;
   Param& p = beh.params.emplace_back();
-  p.name.assign(name);
+  setText(p.name, name);
   return p;
 }
 
 void setParam(Behavior& beh, std::string_view name, std::string_view text, std::optional<double> number) {
   Param& p = paramSlot(beh, name);
-  p.text.assign(text);
+  setText(p.text, text);
   p.numeric = number.has_value();
   p.number = number.value_or(0.0);
 }
@@ -169,10 +169,13 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
-      std::optional<long> v = parseInteger(text);
+      std::optional<long> v = canonicalInteger(text);
+      const bool canonical = v.has_value();  // then text is std::to_string(*v)
+      if (!canonical) v = parseInteger(text);
       bool ok = v && *v >= 0 && *v <= 1000000 && (!is(spec.name, "repetition") || *v >= 1);
       if (ok) {
-        setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
+        if (canonical) setParam(beh, spec.name, text, static_cast<double>(*v));
+        else setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
       ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
@@ -304,7 +307,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   const std::string_view raw_id = attrs.id.data() ? attrs.id : "";  // lives as long as the source
   {
     std::string scratch;
-    beh.id = normalisedView(raw_id, scratch);
+    setText(beh.id, normalisedView(raw_id, scratch));
   }
   if (beh.id.empty()) {
     if (!ctx.legacy()) {
@@ -355,7 +358,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     // has a prefix, so that the common case scans no name for ':'.
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
       const SourcePos spos = apos();
-      if (sync != name)
+      if (sync.size() != name.size())  // a draft spelling, renamed (its '_' dropped)
         ctx.rewrite(Rewrite::SnakeCaseSync, spos, std::string(name) + "= read as " + std::string(sync) + "=");
       if (!hasDefaultSyncPoint(beh.type, sync)) {
         ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, spos,
@@ -365,7 +368,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
         continue;
       }
       SyncBinding& binding = beh.syncs.emplace_back();
-      binding.sync = sync;
+      setText(binding.sync, sync);
       binding.pos = spos;
       if (!readSyncRefValue(ctx, entry.value(), spos, beh.id, binding.ref, beh.id)) {
         beh.syncs.pop_back();
@@ -488,8 +491,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   for (const ParamSpec& spec : specs) {
     if (spec.fallback.empty() || findParam(beh, spec.name)) continue;
     Param& p = beh.params.emplace_back();  // absent, so appended as paramSlot would
-    p.name.assign(spec.name);
-    p.text.assign(spec.fallback);
+    setText(p.name, spec.name);
+    setText(p.text, spec.fallback);
     p.numeric = spec.fallback_number.has_value();
     p.number = spec.fallback_number.value_or(0.0);
   }

@@ -14,17 +14,32 @@
 namespace anima::markup::detail {
 namespace {
 
-bool readPoint(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr, SyncRef& out) {
+// An element's first ref=, as pointers to its name and value (both null when it has none): one
+// walk over the attributes, cheaper than pugixml's attribute("ref") and the accessors after it.
+struct RefAttribute {
+  const char* name = nullptr;
+  const char* value = nullptr;
+};
+RefAttribute refAttribute(pugi::xml_node el) {
+  for (pugi::xml_attribute a = el.first_attribute();; a = a.next_attribute()) {
+    const char* const name = a.name();
+    if (*name == 0) return {};  // past the last attribute (a null handle's name is "")
+    if (is(shortString(name), "ref")) return {name, a.value()};
+  }
+}
+
+bool readPoint(BmlContext& ctx, pugi::xml_node el, const RefAttribute& attr, SyncRef& out) {
   std::string error;
-  out.pos = ctx.src.posOfName(attr.name(), el);
-  if (!parseSyncRef(attr.value(), out, error)) {
+  out.pos = ctx.src.posOfName(attr.name, el);
+  const std::string_view value = shortString(attr.value);
+  if (!parseSyncRef(value, out, error)) {
     ctx.error(BmlWarning::PARSING_FAILURE, out.pos,
-              "invalid sync reference \"" + normaliseSpace(attr.value()) + "\": " + error + "; constraint dropped");
+              "invalid sync reference \"" + normaliseSpace(value) + "\": " + error + "; constraint dropped");
     return false;
   }
   if (out.isBlockStart() && out.offset_s < 0 && ctx.dialect != BmlDialect::Mindmakers) {
     ctx.error(BmlWarning::PARSING_FAILURE, out.pos,
-              "time " + normaliseSpace(attr.value()) + " lies before the block start; constraint dropped");
+              "time " + normaliseSpace(value) + " lies before the block start; constraint dropped");
     return false;
   }
   return true;
@@ -184,11 +199,11 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
     // Built in place; popped again when it is dropped.
     Constraint& con = list.emplace_back();
     con.kind = kind;
-    con.id = id;
+    setText(con.id, id);
     con.required = required;
     con.pos = ctx.src.posOfElement(c, qname);
     bool ok = true;
-    if (pugi::xml_attribute ref = c.attribute("ref")) {
+    if (const RefAttribute ref = refAttribute(c); ref.name) {
       con.has_ref = true;
       ok = readPoint(ctx, c, ref, con.ref);
     } else if (con.kind != ConstraintKind::Synchronize) {
@@ -208,8 +223,8 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
                     "<" + std::string(sname) + "> in <" + std::string(local) + "> is not supported; ignored");
         continue;
       }
-      pugi::xml_attribute ref = s.attribute("ref");
-      if (!ref) {
+      const RefAttribute ref = refAttribute(s);
+      if (!ref.name) {
         ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfElement(s, sname), "<sync> in a constraint needs ref; constraint dropped");
         ok = false;
         break;

@@ -160,7 +160,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
           // A speech with markers usually has several: start with room for a few, not one.
           if (beh.markers.empty()) beh.markers.reserve(4);
           SpeechMarker& m = beh.markers.emplace_back();
-          m.id = id;
+          setText(m.id, id);
           m.word_index = tc.words;
           m.pos = ctx.src.posOfElement(n, qname);
           if (time_value) {

@@ -89,8 +89,8 @@ bool parseSimple(std::string_view s, SyncRef& out) {
     out.behavior.clear();
     out.sync.clear();
   } else {
-    out.behavior.assign(behavior);
-    out.sync.assign(sync);
+    detail::setText(out.behavior, behavior);
+    detail::setText(out.sync, sync);
   }
   return true;
 }

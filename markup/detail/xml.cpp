@@ -386,7 +386,7 @@ bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending
 }
 
 void assignUpper(std::string& out, std::string_view text) {
-  out.assign(text);
+  setText(out, text);
   for (char& c : out)
     if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
 }

@@ -225,6 +225,19 @@ std::string_view prefixOf(std::string_view qualified);
 // Accepts optional surrounding whitespace; rejects NaN, infinities and trailing junk.
 std::optional<double> parseNumber(std::string_view text);
 std::optional<long> parseInteger(std::string_view text);
+// parseInteger's value when text is that value as std::to_string writes it (one to nine digits,
+// no sign, no white space, no leading zero), so that a reader keeps text as the canonical form
+// without formatting the number again; nullopt otherwise, and the caller takes the general path.
+inline std::optional<long> canonicalInteger(std::string_view text) {
+  const size_t n = text.size();
+  if (n == 0 || n > 9 || (text[0] == '0' && n > 1)) return std::nullopt;
+  long value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    value = value * 10 + (c - '0');
+  }
+  return value;
+}
 
 inline bool isXmlSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -251,6 +264,12 @@ inline std::string_view normalisedView(std::string_view text, std::string& scrat
   scratch.clear();
   appendNormalisedSpace(scratch, text, false);
   return scratch;
+}
+// out = text, the way a reader fills the IR's short strings: libstdc++'s append takes a shorter
+// path than assign (which first checks whether text lies inside out). text must not.
+inline void setText(std::string& out, std::string_view text) {
+  out.clear();
+  out.append(text.data(), text.size());
 }
 std::string toUpper(std::string_view text);
 // out = toUpper(text), reusing out's storage.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,15 +14,16 @@
 
 namespace {
 
+using anima::markup::detail::canonicalInteger;
 using anima::markup::detail::normalisedView;
 using anima::markup::detail::normaliseSpace;
+using anima::markup::detail::parseInteger;
 using anima::markup::detail::parseNumber;
 
-// Every string of length <= 4 over an alphabet with each kind of XML white space.
-std::vector<std::string> smallStrings() {
-  const std::string alphabet = "a \t\n\r";
+// Every string of up to max_length characters over alphabet.
+std::vector<std::string> allStrings(const std::string& alphabet, size_t max_length) {
   std::vector<std::string> out{""};
-  for (size_t len = 1; len <= 4; ++len) {
+  for (size_t len = 1; len <= max_length; ++len) {
     size_t total = 1;
     for (size_t k = 0; k < len; ++k) total *= alphabet.size();
     for (size_t code = 0; code < total; ++code) {
@@ -32,6 +34,9 @@ std::vector<std::string> smallStrings() {
   }
   return out;
 }
+
+// Every string of length <= 4 over an alphabet with each kind of XML white space.
+std::vector<std::string> smallStrings() { return allStrings("a \t\n\r", 4); }
 
 // What parseNumber returned before its fast path: from_chars on the trimmed text.
 std::optional<double> referenceNumber(std::string_view s) {
@@ -86,6 +91,35 @@ TEST_CASE("parseNumberReadsShortDecimalsExactlyAsFromChars") {
     if (dot < digits) text.insert(text.size() - digits + dot, ".");
     checkNumber(text);
   }
+}
+
+TEST_CASE("canonicalIntegerIsParseIntegerOnTextsThatToStringWouldWrite") {
+  // Every string of up to four characters over digits, signs, white space and a letter, then
+  // random digit strings (with leading zeros) around the nine-digit limit.
+  std::vector<std::string> texts = allStrings("0190+- x", 4);
+  uint64_t state = 88172645463325252ull;
+  for (int k = 0; k < 20000; ++k) {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    std::string s;
+    for (size_t d = 0, digits = 1 + state % 12; d < digits; ++d) s += static_cast<char>('0' + (state >> (8 + d * 4)) % 10);
+    texts.push_back(s);
+  }
+  size_t fast = 0;
+  for (const std::string& text : texts) {
+    CAPTURE(text);
+    const std::optional<long> got = canonicalInteger(text);
+    if (!got) continue;
+    ++fast;
+    REQUIRE(parseInteger(text).has_value());
+    CHECK(*got == *parseInteger(text));
+    CHECK(std::to_string(*got) == text);
+  }
+  // And the texts to_string writes are all taken by the fast path, up to nine digits.
+  for (long v : {0L, 1L, 2L, 9L, 10L, 100L, 999999L, 1000000L, 123456789L}) CHECK(canonicalInteger(std::to_string(v)) == v);
+  CHECK(!canonicalInteger("1234567890"));
+  CHECK(fast > 1000);
 }
 
 }  // TEST_SUITE
