@@ -129,6 +129,12 @@ const Param* findParam(const Behavior& beh, std::string_view name) {
   return nullptr;
 }
 
+// Whether the behaviour has no parameter named name, or has it empty.
+bool emptyParam(const Behavior& beh, std::string_view name) {
+  const Param* p = findParam(beh, name);
+  return !p || p->text.empty();
+}
+
 // The parameter named name, added when the behaviour has none yet.
 Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
@@ -466,7 +472,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   if (ok) {
     const char* missing = nullptr;
     if (hasLexeme(beh.type) && beh.lexeme.empty()) missing = "lexeme";
-    else if (needsTarget(beh.type) && (!findParam(beh, "target") || findParam(beh, "target")->text.empty())) missing = "target";
+    else if (needsTarget(beh.type) && emptyParam(beh, "target")) missing = "target";
     else if (beh.type == BehaviorType::FaceFacs && !findParam(beh, "au")) missing = "au";
     else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !findParam(beh, "stance"))
       missing = "<stance type>";

@@ -196,15 +196,14 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, con
   }
 }
 
-void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_doc) {
+// attrs: the element's attributes, scanned by the caller.
+void readBlock(BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attrs, Document& doc, int index_in_doc) {
   // Built in place; popped again when it fails.
   Block& block = doc.blocks.emplace_back();
-  block.pos = ctx.src.pos(el);
+  block.pos = ctx.src.posOfElement(el, el.name());
   if (const std::string_view dialect = dialectName(ctx.dialect); !dialect.empty()) block.dialect = dialect;
   ctx.block_id = {};
   ctx.character = {};
-  ElementAttributes attrs;
-  scanAttributes(el, attrs);
   std::string id = normaliseSpace(attrs.id);
   if (id.empty()) {
     if (!ctx.legacy() || !hasElementChild(el)) {
@@ -350,17 +349,28 @@ void BmlContext::rewrite(Rewrite kind, SourcePos pos, std::string_view message) 
 void readBml(const XmlSource& source, const ReadOptions& options, Document& out_doc, Diagnostics& out) {
   BmlContext ctx{source, options, out};
   pugi::xml_node root = source.root();
-  std::string_view root_ns = namespaceOf(root);
-  if (prefixOf(root.name()).empty()) {
+  const SplitName root_name = splitName(root.name());
+  ElementAttributes root_attrs;
+  scanAttributes(root, root_attrs);
+  // An unprefixed root's namespace is its own first xmlns= (it has no element ancestor).
+  const bool root_prefixed = root_name.local.size() != root_name.qualified.size();
+  const std::string_view root_ns = root_prefixed  ? namespaceOf(root)
+                                   : root_attrs.xmlns ? std::string_view(root_attrs.xmlns)
+                                                      : std::string_view();
+  if (!root_prefixed) {
     ctx.unprefixed_root = root;
     ctx.root_default_ns = root_ns;
   }
-  if (localName(root.name()) == "act") {
+  if (root_name.local == "act") {
     ctx.dialect = BmlDialect::SmartBody;
     ctx.rewrite(Rewrite::Namespace, source.pos(root), "SmartBody <act> wrapper: its <bml> blocks read as BML 1.0");
     int index = 0;
     for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling())
-      if (c.type() == pugi::node_element && localName(c.name()) == "bml") readBlock(ctx, c, out_doc, index++);
+      if (c.type() == pugi::node_element && localName(c.name()) == "bml") {
+        ElementAttributes attrs;
+        scanAttributes(c, attrs);
+        readBlock(ctx, c, attrs, out_doc, index++);
+      }
     return;
   }
   if (root_ns == kBmlNamespace) {
@@ -380,7 +390,7 @@ void readBml(const XmlSource& source, const ReadOptions& options, Document& out_
               "<bml> in unknown namespace \"" + std::string(root_ns) + "\"; expected " + std::string(kBmlNamespace));
     return;
   }
-  readBlock(ctx, root, out_doc, 0);
+  readBlock(ctx, root, root_attrs, out_doc, 0);
 }
 
 }  // namespace anima::markup::detail
