@@ -311,9 +311,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   beh.required = required;
 
   const std::string_view raw_id = attrs.id.data() ? attrs.id : "";  // lives as long as the source
+  // The id as stored in the sets: a view of the document's bytes when it is the attribute as
+  // written (the common case: normalisedView gives raw_id itself), else a copy.
+  bool id_is_raw;
   {
     std::string scratch;
-    setText(beh.id, normalisedView(raw_id, scratch));
+    const std::string_view id = normalisedView(raw_id, scratch);
+    id_is_raw = id.data() == raw_id.data();
+    setText(beh.id, id);
   }
   if (beh.id.empty()) {
     if (!ctx.legacy()) {
@@ -325,6 +330,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     }
     int n = ++state.generated[std::string(local)];
     beh.id = "anima-" + std::string(local) + "-" + std::to_string(n);
+    id_is_raw = false;
     while (state.ids.contains(beh.id)) beh.id += "'";
     ctx.rewrite(Rewrite::GeneratedId, beh.pos, "behaviours without id get generated ids (first: \"" + beh.id + "\")");
   } else if (state.ids.contains(beh.id)) {
@@ -340,10 +346,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     ctx.note("DUPLICATE_ID_RENAMED", beh.pos, "duplicate behaviour id \"" + beh.id + "\" renamed \"" + renamed +
                                                   "\"; references bind to the first", renamed);
     beh.id = renamed;
+    id_is_raw = false;
   }
-  // The id as stored in the sets: a view of the document's bytes when it is the attribute as
-  // written (the common case), else a copy.
-  const bool id_is_raw = sameName(beh.id, raw_id);
   // Every branch above leaves an id that is not in the set yet.
   if (id_is_raw) state.ids.insertNew(raw_id);
   else state.ids.insertNewCopy(beh.id);

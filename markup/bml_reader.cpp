@@ -224,13 +224,13 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attr
   for (const AttributeEntry& a : attrs.all()) {
     const std::string_view name = a.name();
     const auto apos = [&] { return ctx.src.posOfName(a.name_data, el); };
-    if (name == "xmlns" || name.starts_with("xmlns:") || name == "id") continue;
-    if (name == "characterId") {
-      block.character = a.value();
-    } else if (name == "character" && ctx.legacy()) {
+    if (is(name, "xmlns") || name.starts_with("xmlns:") || is(name, "id")) continue;
+    if (is(name, "characterId")) {
+      setText(block.character, a.value());
+    } else if (is(name, "character") && ctx.legacy()) {
       if (!el.attribute("characterId")) block.character = a.value();
       ctx.rewrite(Rewrite::Character, apos(), "character= read as characterId=");
-    } else if (name == "composition") {
+    } else if (is(name, "composition")) {
       composition = &a;
     } else if (name.find(':') != std::string_view::npos) {
       ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),

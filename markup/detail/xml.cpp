@@ -385,16 +385,27 @@ bool appendNormalisedSpace(std::string& out, std::string_view text, bool pending
   return pending;
 }
 
+namespace {
+bool isLower(char c) { return c >= 'a' && c <= 'z'; }
+// Upper-cases s[0, n) in place, from the first lower-case letter (first) on.
+void upperFrom(char* s, size_t first, size_t n) {
+  for (size_t i = first; i < n; ++i)
+    if (isLower(s[i])) s[i] = static_cast<char>(s[i] - 'a' + 'A');
+}
+}  // namespace
+
 void assignUpper(std::string& out, std::string_view text) {
   setText(out, text);
-  for (char& c : out)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  // Enum values are nearly always written in upper case already: a read-only pass finds that,
+  // and the copy then needs no second pass with stores.
+  size_t first = 0;
+  while (first < text.size() && !isLower(text[first])) ++first;
+  if (first < text.size()) upperFrom(out.data(), first, out.size());
 }
 
 std::string toUpper(std::string_view text) {
   std::string out(text);
-  for (char& c : out)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  upperFrom(out.data(), 0, out.size());
   return out;
 }
 

@@ -14,11 +14,13 @@
 
 namespace {
 
+using anima::markup::detail::assignUpper;
 using anima::markup::detail::canonicalInteger;
 using anima::markup::detail::normalisedView;
 using anima::markup::detail::normaliseSpace;
 using anima::markup::detail::parseInteger;
 using anima::markup::detail::parseNumber;
+using anima::markup::detail::toUpper;
 
 // Every string of up to max_length characters over alphabet.
 std::vector<std::string> allStrings(const std::string& alphabet, size_t max_length) {
@@ -120,6 +122,21 @@ TEST_CASE("canonicalIntegerIsParseIntegerOnTextsThatToStringWouldWrite") {
   for (long v : {0L, 1L, 2L, 9L, 10L, 100L, 999999L, 1000000L, 123456789L}) CHECK(canonicalInteger(std::to_string(v)) == v);
   CHECK(!canonicalInteger("1234567890"));
   CHECK(fast > 1000);
+}
+
+TEST_CASE("assignUpperAndToUpperUpperCaseAsciiLettersOnlyWhateverTheirPlace") {
+  // Letters at the edges of the lower-case range and next to it, in every place, into strings
+  // that held something before (assignUpper reuses its output).
+  for (const std::string& text : allStrings("aAzZ`{@[_", 4)) {
+    CAPTURE(text);
+    std::string want = text;
+    for (char& c : want)
+      if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 32);
+    std::string out = "previous value, longer than any input";
+    assignUpper(out, text);
+    CHECK(out == want);
+    CHECK(toUpper(text) == want);
+  }
 }
 
 }  // TEST_SUITE
