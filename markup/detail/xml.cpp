@@ -72,6 +72,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   // Whole vectors while the bytes are ASCII without NUL (nearly every chunk of markup); a chunk
   // with anything else goes byte by byte.
   const char* p = text.data();
+  const bool count_angles = n >= kMinTooDeepBytes;  // a short text needs no depth check (Scan)
   const __m128i zero = _mm_setzero_si128(), lt = _mm_set1_epi8('<'), nl = _mm_set1_epi8('\n');
   const __m128i amp = _mm_set1_epi8('&'), cr = _mm_set1_epi8('\r');
   auto special = [&](__m128i v) { return _mm_or_si128(_mm_cmpeq_epi8(v, amp), _mm_cmpeq_epi8(v, cr)); };
@@ -99,10 +100,12 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
       if (_mm_movemask_epi8(_mm_or_si128(high, _mm_cmpeq_epi8(low, zero))) != 0) break;  // a byte >= 0x80 or a NUL
       specials = _mm_or_si128(specials, _mm_or_si128(_mm_or_si128(special(v0), special(v1)),
                                                      _mm_or_si128(special(v2), special(v3))));
-      if (chunks > 255 - 4) flush();
-      chunks += 4;
-      lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v0, lt)), _mm_cmpeq_epi8(v1, lt));
-      lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v2, lt)), _mm_cmpeq_epi8(v3, lt));
+      if (count_angles) {
+        if (chunks > 255 - 4) flush();
+        chunks += 4;
+        lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v0, lt)), _mm_cmpeq_epi8(v1, lt));
+        lanes = _mm_sub_epi8(_mm_sub_epi8(lanes, _mm_cmpeq_epi8(v2, lt)), _mm_cmpeq_epi8(v3, lt));
+      }
       auto lines = static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v0, nl)))) |
                    static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v1, nl)))) << 16 |
                    static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v2, nl)))) << 32 |
@@ -119,9 +122,11 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
         continue;
       }
       specials = _mm_or_si128(specials, special(v));
-      if (chunks == 255) flush();
-      ++chunks;
-      lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(v, lt));
+      if (count_angles) {
+        if (chunks == 255) flush();
+        ++chunks;
+        lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(v, lt));
+      }
       for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))); lines != 0; lines &= lines - 1)
         starts_.push_back(i + static_cast<size_t>(std::countr_zero(lines)) + 1);
       i += 16;
@@ -135,8 +140,9 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + base));
     if ((static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(v, _mm_cmpeq_epi8(v, zero)))) & keep) == 0) {
       scan.amp_or_cr = scan.amp_or_cr || (static_cast<unsigned>(_mm_movemask_epi8(special(v))) & keep) != 0;
-      for (auto lts = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, lt))) & keep; lts != 0; lts &= lts - 1)
-        ++angle_brackets;
+      if (count_angles)
+        for (auto lts = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, lt))) & keep; lts != 0; lts &= lts - 1)
+          ++angle_brackets;
       for (auto lines = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, nl))) & keep; lines != 0; lines &= lines - 1)
         starts_.push_back(base + static_cast<size_t>(std::countr_zero(lines)) + 1);
       i = n;
@@ -222,8 +228,9 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     return false;
   }
   // Depth check without recursion. A node deeper than kMaxDepth has more than kMaxDepth element
-  // ancestors, each opened by its own '<': with no more '<' than that in the text, no walk.
-  if (scan.angle_brackets <= kMaxDepth) return true;
+  // ancestors, each opened by its own '<': with no more '<' than that in the text, no walk; nor
+  // in a text too short to hold them (kMinTooDeepBytes).
+  if (text_.size() < kMinTooDeepBytes || scan.angle_brackets <= kMaxDepth) return true;
   int depth = 0;
   for (pugi::xml_node n = doc_.document_element(); n;) {
     if (n.first_child()) {

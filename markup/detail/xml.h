@@ -20,6 +20,10 @@
 namespace anima::markup::detail {
 
 inline constexpr int kMaxDepth = 256;
+// The fewest bytes of a well-formed document with a node nested deeper than kMaxDepth: the root
+// and kMaxDepth elements inside it, each with content ("<a>" and "</a>", seven bytes), around one
+// byte of text. A shorter document needs no depth check.
+inline constexpr size_t kMinTooDeepBytes = 7 * (kMaxDepth + 1) + 1;
 
 // Line starts of a buffer, for offset -> (line, column) by binary search. Columns count UTF-8
 // code points, so a tab is one column.
@@ -30,7 +34,9 @@ class LineIndex {
   struct Scan {
     size_t bad = std::string_view::npos;  // offset of the first NUL byte or invalid UTF-8 sequence
     bool nul = false;                     // the byte at bad is a NUL
-    size_t angle_brackets = 0;            // '<' before bad (all of them when the text is valid)
+    // '<' before bad (all of them when the text is valid), for a text of at least
+    // kMinTooDeepBytes; a shorter one is not counted in full.
+    size_t angle_brackets = 0;
     // A '&' or a '\r' before bad: without either, pugixml's parse_escapes and parse_eol would
     // change nothing, and it parses faster without them.
     bool amp_or_cr = false;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "markup/detail/xml.h"
 #include "markup/reader.h"
 
 namespace {
@@ -131,6 +132,26 @@ TEST_CASE("theDepthLimitCountsNestingNotElements") {
   CHECK(deep.items()[0].message == "document nested deeper than 256 elements");
   CHECK(deep.items()[0].pos.line == 257);
   CHECK(deep.items()[0].pos.column == 1);
+}
+
+TEST_CASE("theShortestDocumentNestedTooDeepIsStillRejected") {
+  // Shorter documents skip the depth check (kMinTooDeepBytes): this one, the root and 256
+  // elements with content around one character, is exactly that long and must fail it.
+  std::string text;
+  for (int i = 0; i <= 256; ++i) text += "<a>";
+  text += "x";
+  for (int i = 0; i <= 256; ++i) text += "</a>";
+  REQUIRE(text.size() == anima::markup::detail::kMinTooDeepBytes);
+  Diagnostics deep = read(text);
+  REQUIRE(deep.size() == 1);
+  CHECK(deep.items()[0].message == "document nested deeper than 256 elements");
+  // One level less nests 256 deep, which is allowed, whatever the length.
+  std::string shallow;
+  for (int i = 0; i < 256; ++i) shallow += "<a>";
+  shallow += "x";
+  for (int i = 0; i < 256; ++i) shallow += "</a>";
+  Diagnostics ok = read(shallow);
+  for (const auto& d : ok.items()) CHECK(d.message.find("nested deeper") == std::string::npos);
 }
 
 TEST_CASE("anEntityOrCarriageReturnIsDecodedWhereverItFallsInTheScan") {
