@@ -240,8 +240,8 @@ void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
   }
 }
 
-}  // namespace
-
+// Sync point attribute names of BML 1.0 (and their draft spellings, mapped); empty for any
+// other name. In this file only, so that it is inlined where every attribute asks it.
 std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   static constexpr std::array<std::string_view, 8> kSync = {"start", "ready", "strokeStart", "stroke",
                                                             "strokeEnd", "relax", "end", "attackPeak"};
@@ -267,11 +267,11 @@ std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   return {};
 }
 
-bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
-                      SyncRef& out, std::string_view behavior_id) {
-  std::string error;
-  out.pos = pos;
-  bool ok = parseSyncRef(text, out, error);
+// readSyncRefValue past its common case (a valid reference, not before the block start): the
+// SmartBody self-relative form and the diagnostics. ok and error: what parseSyncRef made of text.
+[[gnu::noinline]] bool readSyncRefValueRare(BmlContext& ctx, std::string_view text, SourcePos pos,
+                                            std::string_view own_id, SyncRef& out, std::string_view behavior_id,
+                                            bool ok, const std::string& error) {
   if (!ok && ctx.dialect == BmlDialect::SmartBody && !own_id.empty() &&
       text.find(':') == std::string_view::npos) {
     std::string qualified = std::string(own_id) + ":" + std::string(text);
@@ -298,6 +298,19 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
   }
   return true;
 }
+
+// Reads a sync reference attribute value; reports and returns false when it is invalid. The
+// common case here, small enough to be inlined into readBehaviorElement; the rest out of line.
+bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
+                      SyncRef& out, std::string_view behavior_id) {
+  std::string error;
+  out.pos = pos;
+  const bool ok = parseSyncRef(text, out, error);
+  if (ok && !(out.isBlockStart() && out.offset_s < 0)) return true;
+  return readSyncRefValueRare(ctx, text, pos, own_id, out, behavior_id, ok, error);
+}
+
+}  // namespace
 
 bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
                          bool required, const ElementAttributes& attrs) {

@@ -225,18 +225,12 @@ struct ElementAttributes {
 };
 void scanAttributes(pugi::xml_node el, ElementAttributes& out);
 
-// Sync point attribute names of BML 1.0 (and their draft spellings, mapped).
-std::string_view syncAttributeName(std::string_view attribute, bool legacy);
-
 // bml_behaviors.cpp
 // Reads one behaviour element in a BML namespace. Returns false when the element is not a
 // behaviour this reader knows (the caller then reports BEHAVIOR_TYPE_NOT_SUPPORTED).
 // local is the element's name without prefix.
 bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
                          bool required, const ElementAttributes& attrs);
-// Reads a sync reference attribute value; reports and returns false when it is invalid.
-bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
-                      SyncRef& out, std::string_view behavior_id);
 
 // bml_speech.cpp
 // Fills text, markers and audio_ref of a speech behaviour. Returns false (diagnosed) when the
