@@ -109,8 +109,9 @@ struct BmlContext {
 // (XmlSource keeps them) or a string given to insertCopy.
 class IdSet {
  public:
-  // The inline part here, small enough to be inlined where it is asked; the rest out of line.
-  bool contains(std::string_view id) const {
+  // The inline part here, small enough to be inlined where it is asked (forced: the readers'
+  // large functions are past the compiler's own limit); the rest out of line.
+  [[gnu::always_inline]] bool contains(std::string_view id) const {
     if (hashed_) return hashed_->count(id) != 0;
     const uint32_t key = keyOf(id);
     for (size_t i = 0; i < inline_count_; ++i)
