@@ -81,7 +81,9 @@ struct Resolver {
     return it != index.end() && it->first == behavior ? it->second : std::string_view::npos;
   }
 
-  Resolution resolve(const SyncRef& ref, size_t& out_target) const {
+  // Forced inline: asked once per reference, from loops the compiler would otherwise leave
+  // calling it (a call and its spills cost as much as a resolution).
+  [[gnu::always_inline]] Resolution resolve(const SyncRef& ref, size_t& out_target) const {
     if (ref.isBlockStart()) return Resolution::External;
     if (!ref.block.empty() && ref.block != block.id) return Resolution::External;
     const size_t found = find(ref.behavior);
