@@ -129,18 +129,24 @@ const Param* findParam(const Behavior& beh, std::string_view name) {
   return nullptr;
 }
 
+// Whether the behaviour has no parameter named name, or has it empty.
+bool emptyParam(const Behavior& beh, std::string_view name) {
+  const Param* p = findParam(beh, name);
+  return !p || p->text.empty();
+}
+
 // The parameter named name, added when the behaviour has none yet.
 Param& paramSlot(Behavior& beh, std::string_view name) {
   for (Param& p : beh.params)
     if (sameName(p.name, name)) return p;
   Param& p = beh.params.emplace_back();
-  p.name.assign(name);
+  setText(p.name, name);
   return p;
 }
 
 void setParam(Behavior& beh, std::string_view name, std::string_view text, std::optional<double> number) {
   Param& p = paramSlot(beh, name);
-  p.text.assign(text);
+  setText(p.text, text);
   p.numeric = number.has_value();
   p.number = number.value_or(0.0);
 }
@@ -169,10 +175,13 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a finite number; behaviour dropped", beh.id);
       return false;
     case Kind::Integer: {
-      std::optional<long> v = parseInteger(text);
+      std::optional<long> v = canonicalInteger(text);
+      const bool canonical = v.has_value();  // then text is std::to_string(*v)
+      if (!canonical) v = parseInteger(text);
       bool ok = v && *v >= 0 && *v <= 1000000 && (!is(spec.name, "repetition") || *v >= 1);
       if (ok) {
-        setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
+        if (canonical) setParam(beh, spec.name, text, static_cast<double>(*v));
+        else setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
       ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
@@ -231,8 +240,8 @@ void readFaceLexemeChild(pugi::xml_node el, Behavior& beh) {
   }
 }
 
-}  // namespace
-
+// Sync point attribute names of BML 1.0 (and their draft spellings, mapped); empty for any
+// other name. In this file only, so that it is inlined where every attribute asks it.
 std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   static constexpr std::array<std::string_view, 8> kSync = {"start", "ready", "strokeStart", "stroke",
                                                             "strokeEnd", "relax", "end", "attackPeak"};
@@ -258,11 +267,11 @@ std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
   return {};
 }
 
-bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
-                      SyncRef& out, std::string_view behavior_id) {
-  std::string error;
-  out.pos = pos;
-  bool ok = parseSyncRef(text, out, error);
+// readSyncRefValue past its common case (a valid reference, not before the block start): the
+// SmartBody self-relative form and the diagnostics. ok and error: what parseSyncRef made of text.
+[[gnu::noinline]] bool readSyncRefValueRare(BmlContext& ctx, std::string_view text, SourcePos pos,
+                                            std::string_view own_id, SyncRef& out, std::string_view behavior_id,
+                                            bool ok, const std::string& error) {
   if (!ok && ctx.dialect == BmlDialect::SmartBody && !own_id.empty() &&
       text.find(':') == std::string_view::npos) {
     std::string qualified = std::string(own_id) + ":" + std::string(text);
@@ -290,6 +299,19 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
   return true;
 }
 
+// Reads a sync reference attribute value; reports and returns false when it is invalid. The
+// common case here, small enough to be inlined into readBehaviorElement; the rest out of line.
+bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
+                      SyncRef& out, std::string_view behavior_id) {
+  std::string error;
+  out.pos = pos;
+  const bool ok = parseSyncRef(text, out, error);
+  if (ok && !(out.isBlockStart() && out.offset_s < 0)) return true;
+  return readSyncRefValueRare(ctx, text, pos, own_id, out, behavior_id, ok, error);
+}
+
+}  // namespace
+
 bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
                          bool required, const ElementAttributes& attrs) {
   std::optional<BehaviorType> type = elementType(ctx, el, local);
@@ -302,9 +324,14 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   beh.required = required;
 
   const std::string_view raw_id = attrs.id.data() ? attrs.id : "";  // lives as long as the source
+  // The id as stored in the sets: a view of the document's bytes when it is the attribute as
+  // written (the common case: normalisedView gives raw_id itself), else a copy.
+  bool id_is_raw;
   {
     std::string scratch;
-    beh.id = normalisedView(raw_id, scratch);
+    const std::string_view id = normalisedView(raw_id, scratch);
+    id_is_raw = id.data() == raw_id.data();
+    setText(beh.id, id);
   }
   if (beh.id.empty()) {
     if (!ctx.legacy()) {
@@ -316,6 +343,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     }
     int n = ++state.generated[std::string(local)];
     beh.id = "anima-" + std::string(local) + "-" + std::to_string(n);
+    id_is_raw = false;
     while (state.ids.contains(beh.id)) beh.id += "'";
     ctx.rewrite(Rewrite::GeneratedId, beh.pos, "behaviours without id get generated ids (first: \"" + beh.id + "\")");
   } else if (state.ids.contains(beh.id)) {
@@ -331,10 +359,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     ctx.note("DUPLICATE_ID_RENAMED", beh.pos, "duplicate behaviour id \"" + beh.id + "\" renamed \"" + renamed +
                                                   "\"; references bind to the first", renamed);
     beh.id = renamed;
+    id_is_raw = false;
   }
-  // The id as stored in the sets: a view of the document's bytes when it is the attribute as
-  // written (the common case), else a copy.
-  const bool id_is_raw = sameName(beh.id, raw_id);
   // Every branch above leaves an id that is not in the set yet.
   if (id_is_raw) state.ids.insertNew(raw_id);
   else state.ids.insertNewCopy(beh.id);
@@ -355,7 +381,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     // has a prefix, so that the common case scans no name for ':'.
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
       const SourcePos spos = apos();
-      if (sync != name)
+      if (sync.size() != name.size())  // a draft spelling, renamed (its '_' dropped)
         ctx.rewrite(Rewrite::SnakeCaseSync, spos, std::string(name) + "= read as " + std::string(sync) + "=");
       if (!hasDefaultSyncPoint(beh.type, sync)) {
         ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, spos,
@@ -365,7 +391,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
         continue;
       }
       SyncBinding& binding = beh.syncs.emplace_back();
-      binding.sync = sync;
+      setText(binding.sync, sync);
       binding.pos = spos;
       if (!readSyncRefValue(ctx, entry.value(), spos, beh.id, binding.ref, beh.id)) {
         beh.syncs.pop_back();
@@ -463,7 +489,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   if (ok) {
     const char* missing = nullptr;
     if (hasLexeme(beh.type) && beh.lexeme.empty()) missing = "lexeme";
-    else if (needsTarget(beh.type) && (!findParam(beh, "target") || findParam(beh, "target")->text.empty())) missing = "target";
+    else if (needsTarget(beh.type) && emptyParam(beh, "target")) missing = "target";
     else if (beh.type == BehaviorType::FaceFacs && !findParam(beh, "au")) missing = "au";
     else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !findParam(beh, "stance"))
       missing = "<stance type>";
@@ -488,8 +514,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   for (const ParamSpec& spec : specs) {
     if (spec.fallback.empty() || findParam(beh, spec.name)) continue;
     Param& p = beh.params.emplace_back();  // absent, so appended as paramSlot would
-    p.name.assign(spec.name);
-    p.text.assign(spec.fallback);
+    setText(p.name, spec.name);
+    setText(p.text, spec.fallback);
     p.numeric = spec.fallback_number.has_value();
     p.number = spec.fallback_number.value_or(0.0);
   }

@@ -75,7 +75,7 @@ bool looksVienna(pugi::xml_node root) {
   return false;
 }
 
-Composition readComposition(BmlContext& ctx, pugi::xml_node el, pugi::xml_attribute attr) {
+Composition readComposition(BmlContext& ctx, pugi::xml_node el, const AttributeEntry& attr) {
   std::string_view given = attr.value();
   std::string value = normaliseSpace(given);
   std::string upper = toUpper(value);
@@ -84,12 +84,12 @@ Composition readComposition(BmlContext& ctx, pugi::xml_node el, pugi::xml_attrib
   else if (upper == "APPEND") result = Composition::Append;
   else if (upper == "REPLACE") result = Composition::Replace;
   else {
-    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, attr),
+    ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.posOfName(attr.name_data, el),
                 "composition \"" + value + "\" is not MERGE, APPEND or REPLACE; block treated as APPEND");
     return Composition::Append;
   }
   if (upper == "BLEND" || value != upper)
-    ctx.rewrite(Rewrite::LowercaseComposition, ctx.src.pos(el, attr),
+    ctx.rewrite(Rewrite::LowercaseComposition, ctx.src.posOfName(attr.name_data, el),
                 "composition values read case-insensitively (\"" + value + "\" -> " +
                     std::string(compositionName(result)) + ")");
   return result;
@@ -122,7 +122,7 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
 class ElementChildren {
  public:
   explicit ElementChildren(pugi::xml_node parent) {
-    for (pugi::xml_node c = parent.first_child(); c; c = c.next_sibling())
+    for (pugi::xml_node c = parent.first_child(); !isNull(c); c = c.next_sibling())
       if (c.type() == pugi::node_element) push(c);
   }
   ElementChildren(const ElementChildren&) = delete;
@@ -189,22 +189,22 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, con
     } else if (is(local, "required")) {
       readChildren(ctx, state, child, ElementChildren(child), true);
     } else if (is(local, "constraint")) {
-      readConstraintElement(ctx, state, child, required);
+      readConstraintElement(ctx, state, child, required, attrs);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
     }
   }
 }
 
-void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_doc) {
+// attrs: the element's attributes, scanned by the caller.
+void readBlock(BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attrs, Document& doc, int index_in_doc) {
   // Built in place; popped again when it fails.
   Block& block = doc.blocks.emplace_back();
-  block.pos = ctx.src.pos(el);
+  block.pos = ctx.src.posOfElement(el, el.name());
   if (const std::string_view dialect = dialectName(ctx.dialect); !dialect.empty()) block.dialect = dialect;
   ctx.block_id = {};
   ctx.character = {};
-  pugi::xml_attribute id_attr = el.attribute("id");
-  std::string id = normaliseSpace(id_attr.value());
+  std::string id = normaliseSpace(attrs.id);
   if (id.empty()) {
     if (!ctx.legacy() || !hasElementChild(el)) {
       ctx.error(BmlWarning::PARSING_FAILURE, block.pos, "<bml> block has no id; block dropped");
@@ -220,32 +220,33 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, Document& doc, int index_in_d
   block.id = std::move(id);
   ctx.block_id = block.id;
 
-  pugi::xml_attribute composition;
-  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = shortString(a.name());
-    if (name == "xmlns" || name.starts_with("xmlns:") || name == "id") continue;
-    if (name == "characterId") {
-      block.character = a.value();
-    } else if (name == "character" && ctx.legacy()) {
+  const AttributeEntry* composition = nullptr;
+  for (const AttributeEntry& a : attrs.all()) {
+    const std::string_view name = a.name();
+    const auto apos = [&] { return ctx.src.posOfName(a.name_data, el); };
+    if (is(name, "xmlns") || name.starts_with("xmlns:") || is(name, "id")) continue;
+    if (is(name, "characterId")) {
+      setText(block.character, a.value());
+    } else if (is(name, "character") && ctx.legacy()) {
       if (!el.attribute("characterId")) block.character = a.value();
-      ctx.rewrite(Rewrite::Character, ctx.src.pos(el, a), "character= read as characterId=");
-    } else if (name == "composition") {
-      composition = a;
+      ctx.rewrite(Rewrite::Character, apos(), "character= read as characterId=");
+    } else if (is(name, "composition")) {
+      composition = &a;
     } else if (name.find(':') != std::string_view::npos) {
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, a),
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
                   "block attribute " + std::string(name) + " is not supported; ignored");
     } else if (ctx.dialect == BmlDialect::Mindmakers &&
                (name == "reaction_type" || name == "reaction_duration" || name == "social_attitude")) {
-      ctx.rewrite(Rewrite::IgnoredAttributes, ctx.src.pos(el, a),
+      ctx.rewrite(Rewrite::IgnoredAttributes, apos(),
                   "Greta attribute " + std::string(name) + " has no BML 1.0 equivalent; ignored");
     } else {
-      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, ctx.src.pos(el, a),
+      ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
                   "unknown block attribute " + std::string(name) + "; ignored");
       ctx.out.items().back().code = "UNKNOWN_ATTRIBUTE";
     }
   }
   ctx.character = block.character;
-  if (composition) block.composition = readComposition(ctx, el, composition);
+  if (composition) block.composition = readComposition(ctx, el, *composition);
 
   const ElementChildren children(el);
   block.behaviors.reserve(std::min(children.nodes().size(), kMaxBlockElements));
@@ -283,8 +284,10 @@ bool BmlContext::isBmlElement(pugi::xml_node node, bool prefixed, std::string_vi
 }
 
 void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
-  for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
-    const std::string_view name = shortString(a.name()), value = shortString(a.value());
+  for (pugi::xml_attribute a = el.first_attribute();; a = a.next_attribute()) {
+    const char* const name_data = a.name();
+    if (*name_data == 0) break;  // past the last attribute (a null handle's name is "")
+    const std::string_view name = shortString(name_data), value = shortString(a.value());
     const AttributeEntry entry{name.data(), name.size(), value.data(), value.size()};
     out.add(entry);
     switch (name.empty() ? 0 : name[0]) {
@@ -346,17 +349,28 @@ void BmlContext::rewrite(Rewrite kind, SourcePos pos, std::string_view message) 
 void readBml(const XmlSource& source, const ReadOptions& options, Document& out_doc, Diagnostics& out) {
   BmlContext ctx{source, options, out};
   pugi::xml_node root = source.root();
-  std::string_view root_ns = namespaceOf(root);
-  if (prefixOf(root.name()).empty()) {
+  const SplitName root_name = splitName(root.name());
+  ElementAttributes root_attrs;
+  scanAttributes(root, root_attrs);
+  // An unprefixed root's namespace is its own first xmlns= (it has no element ancestor).
+  const bool root_prefixed = root_name.local.size() != root_name.qualified.size();
+  const std::string_view root_ns = root_prefixed  ? namespaceOf(root)
+                                   : root_attrs.xmlns ? std::string_view(root_attrs.xmlns)
+                                                      : std::string_view();
+  if (!root_prefixed) {
     ctx.unprefixed_root = root;
     ctx.root_default_ns = root_ns;
   }
-  if (localName(root.name()) == "act") {
+  if (root_name.local == "act") {
     ctx.dialect = BmlDialect::SmartBody;
     ctx.rewrite(Rewrite::Namespace, source.pos(root), "SmartBody <act> wrapper: its <bml> blocks read as BML 1.0");
     int index = 0;
     for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling())
-      if (c.type() == pugi::node_element && localName(c.name()) == "bml") readBlock(ctx, c, out_doc, index++);
+      if (c.type() == pugi::node_element && localName(c.name()) == "bml") {
+        ElementAttributes attrs;
+        scanAttributes(c, attrs);
+        readBlock(ctx, c, attrs, out_doc, index++);
+      }
     return;
   }
   if (root_ns == kBmlNamespace) {
@@ -376,7 +390,7 @@ void readBml(const XmlSource& source, const ReadOptions& options, Document& out_
               "<bml> in unknown namespace \"" + std::string(root_ns) + "\"; expected " + std::string(kBmlNamespace));
     return;
   }
-  readBlock(ctx, root, out_doc, 0);
+  readBlock(ctx, root, root_attrs, out_doc, 0);
 }
 
 }  // namespace anima::markup::detail

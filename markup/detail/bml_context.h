@@ -109,8 +109,9 @@ struct BmlContext {
 // (XmlSource keeps them) or a string given to insertCopy.
 class IdSet {
  public:
-  // The inline part here, small enough to be inlined where it is asked; the rest out of line.
-  bool contains(std::string_view id) const {
+  // The inline part here, small enough to be inlined where it is asked (forced: the readers'
+  // large functions are past the compiler's own limit); the rest out of line.
+  [[gnu::always_inline]] bool contains(std::string_view id) const {
     if (hashed_) return hashed_->count(id) != 0;
     const uint32_t key = keyOf(id);
     for (size_t i = 0; i < inline_count_; ++i)
@@ -225,18 +226,12 @@ struct ElementAttributes {
 };
 void scanAttributes(pugi::xml_node el, ElementAttributes& out);
 
-// Sync point attribute names of BML 1.0 (and their draft spellings, mapped).
-std::string_view syncAttributeName(std::string_view attribute, bool legacy);
-
 // bml_behaviors.cpp
 // Reads one behaviour element in a BML namespace. Returns false when the element is not a
 // behaviour this reader knows (the caller then reports BEHAVIOR_TYPE_NOT_SUPPORTED).
 // local is the element's name without prefix.
 bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
                          bool required, const ElementAttributes& attrs);
-// Reads a sync reference attribute value; reports and returns false when it is invalid.
-bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std::string_view own_id,
-                      SyncRef& out, std::string_view behavior_id);
 
 // bml_speech.cpp
 // Fills text, markers and audio_ref of a speech behaviour. Returns false (diagnosed) when the
@@ -244,7 +239,9 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
 bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, Behavior& out_beh);
 
 // bml_constraints.cpp
-void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required);
+// attrs: the element's attributes, as readChildren scanned them.
+void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool required,
+                           const ElementAttributes& attrs);
 // Checks every reference of the block against its behaviours; drops what cannot be resolved,
 // to a fixed point (a behaviour tied to a dropped one is dropped too). Returns false when the
 // block fails as a whole (something inside <required> was dropped).

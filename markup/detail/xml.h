@@ -20,6 +20,10 @@
 namespace anima::markup::detail {
 
 inline constexpr int kMaxDepth = 256;
+// The fewest bytes of a well-formed document with a node nested deeper than kMaxDepth: the root
+// and kMaxDepth elements inside it, each with content ("<a>" and "</a>", seven bytes), around one
+// byte of text. A shorter document needs no depth check.
+inline constexpr size_t kMinTooDeepBytes = 7 * (kMaxDepth + 1) + 1;
 
 // Line starts of a buffer, for offset -> (line, column) by binary search. Columns count UTF-8
 // code points, so a tab is one column.
@@ -30,7 +34,9 @@ class LineIndex {
   struct Scan {
     size_t bad = std::string_view::npos;  // offset of the first NUL byte or invalid UTF-8 sequence
     bool nul = false;                     // the byte at bad is a NUL
-    size_t angle_brackets = 0;            // '<' before bad (all of them when the text is valid)
+    // '<' before bad (all of them when the text is valid), for a text of at least
+    // kMinTooDeepBytes; a shorter one is not counted in full.
+    size_t angle_brackets = 0;
     // A '&' or a '\r' before bad: without either, pugixml's parse_escapes and parse_eol would
     // change nothing, and it parses faster without them.
     bool amp_or_cr = false;
@@ -159,6 +165,18 @@ class XmlSource {
   bool indexed_ = false;
 };
 
+// Whether a node handle is null, read from the handle itself: pugixml's operator bool is an
+// out-of-line call, paid once per step of every walk over nodes. A node handle is the one
+// pointer pugixml.hpp declares (protected _root); a class derived from the handle may name it,
+// and the member pointer it names reads it from any handle. (An attribute's pointer is private:
+// walks over attributes test the name instead, which a parsed attribute never has empty.)
+namespace handle {
+struct Node : pugi::xml_node {
+  static constexpr auto kRoot = &Node::_root;
+};
+}  // namespace handle
+inline bool isNull(const pugi::xml_node& node) { return node.*handle::Node::kRoot == nullptr; }
+
 // Namespace URI bound to the element's prefix (or the default namespace), walking ancestors.
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
@@ -213,6 +231,19 @@ std::string_view prefixOf(std::string_view qualified);
 // Accepts optional surrounding whitespace; rejects NaN, infinities and trailing junk.
 std::optional<double> parseNumber(std::string_view text);
 std::optional<long> parseInteger(std::string_view text);
+// parseInteger's value when text is that value as std::to_string writes it (one to nine digits,
+// no sign, no white space, no leading zero), so that a reader keeps text as the canonical form
+// without formatting the number again; nullopt otherwise, and the caller takes the general path.
+inline std::optional<long> canonicalInteger(std::string_view text) {
+  const size_t n = text.size();
+  if (n == 0 || n > 9 || (text[0] == '0' && n > 1)) return std::nullopt;
+  long value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    value = value * 10 + (c - '0');
+  }
+  return value;
+}
 
 inline bool isXmlSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -239,6 +270,12 @@ inline std::string_view normalisedView(std::string_view text, std::string& scrat
   scratch.clear();
   appendNormalisedSpace(scratch, text, false);
   return scratch;
+}
+// out = text, the way a reader fills the IR's short strings: libstdc++'s append takes a shorter
+// path than assign (which first checks whether text lies inside out). text must not.
+inline void setText(std::string& out, std::string_view text) {
+  out.clear();
+  out.append(text.data(), text.size());
 }
 std::string toUpper(std::string_view text);
 // out = toUpper(text), reusing out's storage.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,15 +14,18 @@
 
 namespace {
 
+using anima::markup::detail::assignUpper;
+using anima::markup::detail::canonicalInteger;
 using anima::markup::detail::normalisedView;
 using anima::markup::detail::normaliseSpace;
+using anima::markup::detail::parseInteger;
 using anima::markup::detail::parseNumber;
+using anima::markup::detail::toUpper;
 
-// Every string of length <= 4 over an alphabet with each kind of XML white space.
-std::vector<std::string> smallStrings() {
-  const std::string alphabet = "a \t\n\r";
+// Every string of up to max_length characters over alphabet.
+std::vector<std::string> allStrings(const std::string& alphabet, size_t max_length) {
   std::vector<std::string> out{""};
-  for (size_t len = 1; len <= 4; ++len) {
+  for (size_t len = 1; len <= max_length; ++len) {
     size_t total = 1;
     for (size_t k = 0; k < len; ++k) total *= alphabet.size();
     for (size_t code = 0; code < total; ++code) {
@@ -32,6 +36,9 @@ std::vector<std::string> smallStrings() {
   }
   return out;
 }
+
+// Every string of length <= 4 over an alphabet with each kind of XML white space.
+std::vector<std::string> smallStrings() { return allStrings("a \t\n\r", 4); }
 
 // What parseNumber returned before its fast path: from_chars on the trimmed text.
 std::optional<double> referenceNumber(std::string_view s) {
@@ -85,6 +92,50 @@ TEST_CASE("parseNumberReadsShortDecimalsExactlyAsFromChars") {
     const size_t dot = (state >> 60) % (digits + 1);
     if (dot < digits) text.insert(text.size() - digits + dot, ".");
     checkNumber(text);
+  }
+}
+
+TEST_CASE("canonicalIntegerIsParseIntegerOnTextsThatToStringWouldWrite") {
+  // Every string of up to four characters over digits, signs, white space and a letter, then
+  // random digit strings (with leading zeros) around the nine-digit limit.
+  std::vector<std::string> texts = allStrings("0190+- x", 4);
+  uint64_t state = 88172645463325252ull;
+  for (int k = 0; k < 20000; ++k) {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    std::string s;
+    for (size_t d = 0, digits = 1 + state % 12; d < digits; ++d) s += static_cast<char>('0' + (state >> (8 + d * 4)) % 10);
+    texts.push_back(s);
+  }
+  size_t fast = 0;
+  for (const std::string& text : texts) {
+    CAPTURE(text);
+    const std::optional<long> got = canonicalInteger(text);
+    if (!got) continue;
+    ++fast;
+    REQUIRE(parseInteger(text).has_value());
+    CHECK(*got == *parseInteger(text));
+    CHECK(std::to_string(*got) == text);
+  }
+  // And the texts to_string writes are all taken by the fast path, up to nine digits.
+  for (long v : {0L, 1L, 2L, 9L, 10L, 100L, 999999L, 1000000L, 123456789L}) CHECK(canonicalInteger(std::to_string(v)) == v);
+  CHECK(!canonicalInteger("1234567890"));
+  CHECK(fast > 1000);
+}
+
+TEST_CASE("assignUpperAndToUpperUpperCaseAsciiLettersOnlyWhateverTheirPlace") {
+  // Letters at the edges of the lower-case range and next to it, in every place, into strings
+  // that held something before (assignUpper reuses its output).
+  for (const std::string& text : allStrings("aAzZ`{@[_", 4)) {
+    CAPTURE(text);
+    std::string want = text;
+    for (char& c : want)
+      if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 32);
+    std::string out = "previous value, longer than any input";
+    assignUpper(out, text);
+    CHECK(out == want);
+    CHECK(toUpper(text) == want);
   }
 }
 
