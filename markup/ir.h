@@ -11,7 +11,6 @@
 
 #include "markup/behavior_types.h"
 #include "markup/diagnostics.h"
-#include "markup/small_vector.h"
 
 namespace anima::markup {
 
@@ -80,10 +79,8 @@ struct Behavior {
   std::string character;  // empty: the block's character
   SourcePos pos;          // the element's `<`
   bool required = false;  // inside <required>
-  // Inline capacity for what nearly every behaviour has (a gaze: three bindings, four
-  // parameters with its defaults), so that reading one allocates nothing for them.
-  SmallVector<SyncBinding, 3> syncs;
-  SmallVector<Param, 4> params;
+  std::vector<SyncBinding> syncs;
+  std::vector<Param> params;
   // speech
   std::string text;       // whitespace-normalised
   std::vector<SpeechMarker> markers;
@@ -110,7 +107,7 @@ struct Constraint {
   std::string id;  // the enclosing <constraint id>, may be empty
   bool has_ref = false;
   SyncRef ref;
-  SmallVector<SyncRef, 2> terms;
+  std::vector<SyncRef> terms;
   bool required = false;
   SourcePos pos;
 };

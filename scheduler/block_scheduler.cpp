@@ -633,8 +633,11 @@ double BlockSolver::output(const std::vector<double>& t, BlockPlan& out) const {
   size_t kept = 0, points = 0;
   for (const BehaviorState& st : state_)
     if (!st.dropped) ++kept, points += st.key_count;
-  out.behaviors.resize(kept);
+  // The sync times first, as they were when this was a push_back loop: in the 10 MB benchmark
+  // with glibc's default trimming, allocating them after the behaviours left a heap that
+  // faulted 25% more pages back in (ANIMA_BENCH_TRIM=1: 272 ms against 337 ms).
   out.syncs.resize(points);
+  out.behaviors.resize(kept);
   // Through plain pointers and locals: with push_back the compiler keeps the loop's counters in
   // memory, as the vector's stores might change them.
   PlannedBehavior* pb = out.behaviors.data();
