@@ -122,16 +122,9 @@ std::string draftFaceLexeme(pugi::xml_node el) {
   return {};
 }
 
-// Behavior::param, comparing as sameName does (no memcmp call for a short name).
-const Param* findParam(const Behavior& beh, std::string_view name) {
-  for (const Param& p : beh.params)
-    if (sameName(p.name, name)) return &p;
-  return nullptr;
-}
-
 // Whether the behaviour has no parameter named name, or has it empty.
 bool emptyParam(const Behavior& beh, std::string_view name) {
-  const Param* p = findParam(beh, name);
+  const Param* p = beh.param(name);
   return !p || p->text.empty();
 }
 
@@ -219,7 +212,7 @@ void readPostureChildren(pugi::xml_node el, Behavior& beh) {
   for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     std::string_view local = localName(c.name());
-    if (local == "stance" && !findParam(beh, "stance")) {
+    if (local == "stance" && !beh.param("stance")) {
       setParam(beh, "stance", toUpper(trimmed(c.attribute("type").value())), std::nullopt);
     } else if (local == "pose") {
       pugi::xml_attribute part = c.attribute("part");
@@ -490,8 +483,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     const char* missing = nullptr;
     if (hasLexeme(beh.type) && beh.lexeme.empty()) missing = "lexeme";
     else if (needsTarget(beh.type) && emptyParam(beh, "target")) missing = "target";
-    else if (beh.type == BehaviorType::FaceFacs && !findParam(beh, "au")) missing = "au";
-    else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !findParam(beh, "stance"))
+    else if (beh.type == BehaviorType::FaceFacs && !beh.param("au")) missing = "au";
+    else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !beh.param("stance"))
       missing = "<stance type>";
     if (missing) {
       if (beh.type == BehaviorType::FaceLexeme && local == "face") {
@@ -512,7 +505,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     return true;
   }
   for (const ParamSpec& spec : specs) {
-    if (spec.fallback.empty() || findParam(beh, spec.name)) continue;
+    if (spec.fallback.empty() || beh.param(spec.name)) continue;
     Param& p = beh.params.emplace_back();  // absent, so appended as paramSlot would
     setText(p.name, spec.name);
     setText(p.text, spec.fallback);

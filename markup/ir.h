@@ -11,6 +11,7 @@
 
 #include "markup/behavior_types.h"
 #include "markup/diagnostics.h"
+#include "markup/names.h"
 
 namespace anima::markup {
 
@@ -89,7 +90,7 @@ struct Behavior {
 
   const Param* param(std::string_view name) const {
     for (const auto& p : params)
-      if (p.name == name) return &p;
+      if (sameName(p.name, name)) return &p;
     return nullptr;
   }
   double number(std::string_view name, double fallback) const {

@@ -172,7 +172,8 @@ class BlockSolver {
  private:
   void prepare();
   bool cascade();
-  // merge: points bound to each other with no offset share one node (see buildHard).
+  // merge: points bound to each other with no offset share one node (see buildHard); not
+  // for a block whose bare times are relative to a free origin (shiftsToOrigin).
   void buildHard(ConstraintGraph& g, bool merge);
   // Builds the graph and solves it with the hard edges (and the speech defaults when they
   // fit: *speech_on). False when the hard edges cannot all be met; the graph is then the
@@ -468,10 +469,7 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
 // block start, so merging a point into it would change the system.
 void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
   origin_ = 0;
-  if (shiftsToOrigin()) {
-    origin_ = g.addNode(ConstraintGraph::kNoOwner);
-    merge = false;
-  }
+  if (shiftsToOrigin()) origin_ = g.addNode(ConstraintGraph::kNoOwner);
   for (size_t i = 0; i < state_.size(); ++i) {
     BehaviorState& st = state_[i];
     if (!st.dropped) st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(static_cast<int>(i)));
@@ -556,8 +554,10 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
 }
 
 bool BlockSolver::solveHard(ConstraintGraph& g, bool& speech_on) {
+  // Merged first when merging applies; unmerged after a failure, or at once when it does not.
+  const bool can_merge = ctx_.merge_bound_points && !shiftsToOrigin();
   for (bool merge : {true, false}) {
-    if (merge && !ctx_.merge_bound_points) continue;
+    if (merge && !can_merge) continue;
     g.reset();
     buildHard(g, merge);
     declareSoft(g);
