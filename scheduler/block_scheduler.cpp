@@ -35,6 +35,7 @@ struct BehaviorState {
   bool dropped = false;
   uint32_t first_key = 0, key_count = 0, first_segment = 0;
   uint32_t first_binding = 0;  // into Scratch::bindings, one per Behavior::syncs entry
+  uint32_t tier_segments[kTierCount] = {};  // its segments per tier (declareSoft)
   int first_node = 0;
 };
 
@@ -280,8 +281,10 @@ void BlockSolver::prepare() {
     for (size_t i = 0; i < behs.size(); ++i) x_.index.emplace_back(behs[i].id, static_cast<int>(i));
     std::sort(x_.index.begin(), x_.index.end());  // (id, index): ties keep document order
   }
+  BehaviorState* current = nullptr;
   auto segment = [&](double min_s, double default_s, double max_s, int tier) {
     x_.segments.push_back({min_s, default_s, max_s, tier, -1});
+    ++current->tier_segments[tier];
   };
   size_t binding_count = 0;
   for (size_t i = 0; i < behs.size(); ++i) {
@@ -292,6 +295,7 @@ void BlockSolver::prepare() {
   for (size_t i = 0; i < behs.size(); ++i) {
     const auto& beh = behs[i];
     BehaviorState& st = state_[i];
+    current = &st;
     st.first_key = static_cast<uint32_t>(x_.keys.size());
     st.first_segment = static_cast<uint32_t>(x_.segments.size());
     const LexiconEntry* lex = findLexiconEntry(beh.type, beh.lexeme);
@@ -609,23 +613,34 @@ void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
   }
 }
 
-// Declared tier by tier, so that each tier's soft equalities are one run of edge ids (every
-// other id: an equality is two edges), in behaviour and segment order.
-// One pass over the segments per tier: cheaper than sorting them into tiers first.
+// Declared so that each tier's soft equalities are one run of edge ids (every other id: an
+// equality is two edges), in behaviour and segment order: the runs are laid out from the
+// behaviours' segment counts per tier, then filled in one pass over the segments.
 void BlockSolver::declareSoft(ConstraintGraph& g) {
+  int count[kTierCount] = {};
+  for (const BehaviorState& st : state_)
+    if (!st.dropped)
+      for (int tier = 0; tier < kTierCount; ++tier) count[tier] += static_cast<int>(st.tier_segments[tier]);
+  int next[kTierCount];
+  int edge = g.addSoftEqualities(count[kSpeechTier] + count[kMotionTier] + count[kHoldTier]);
   for (int tier = 0; tier < kTierCount; ++tier) {
-    tier_first_edge_[tier] = g.edgeCount();
-    for (size_t i = 0; i < state_.size(); ++i) {
-      const BehaviorState& st = state_[i];
-      if (st.dropped || st.key_count == 0) continue;
-      // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
-      Segment* seg = x_.segments.data() + st.first_segment;
-      Segment* const end = seg + (st.key_count - 1);
-      const int owner = owners_.internal(static_cast<int>(i));
-      for (int from = st.first_node; seg != end; ++seg, ++from)
-        if (seg->tier == tier) seg->soft_edge = g.addSoftEquality(nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
+    tier_first_edge_[tier] = next[tier] = edge;
+    edge += 2 * count[tier];
+    tier_end_edge_[tier] = edge;
+  }
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const BehaviorState& st = state_[i];
+    if (st.dropped || st.key_count == 0) continue;
+    // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
+    Segment* seg = x_.segments.data() + st.first_segment;
+    Segment* const end = seg + (st.key_count - 1);
+    const int owner = owners_.internal(static_cast<int>(i));
+    for (int from = st.first_node; seg != end; ++seg, ++from) {
+      int& id = next[seg->tier];
+      seg->soft_edge = id;
+      g.setSoftEquality(id, nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
+      id += 2;
     }
-    tier_end_edge_[tier] = g.edgeCount();
   }
 }
 

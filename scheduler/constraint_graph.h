@@ -45,6 +45,22 @@ class ConstraintGraph {
   }
   // The same, declared soft: off until enable(). Returns its id (the first edge index).
   int addSoftEquality(int a, int b, double offset_s, int owner) { return addPair(a, b, offset_s, owner, true); }
+  // Room for count soft equalities at once, ids first, first + 2, ... (returned: first), each
+  // to be declared by setSoftEquality() before the graph is solved: a caller that declares
+  // them out of id order (the block scheduler, tier by tier in one pass) gets the ids that
+  // addSoftEquality() calls in id order would have given.
+  int addSoftEqualities(int count) {
+    const int first = static_cast<int>(edges_.size());
+    edges_.resize(edges_.size() + 2 * static_cast<size_t>(count));
+    return first;
+  }
+  // Declares soft equality id (from addSoftEqualities()) as addSoftEquality(a, b, offset_s,
+  // owner) would.
+  void setSoftEquality(int id, int a, int b, double offset_s, int owner) {
+    Edge* const e = &edges_[static_cast<size_t>(id)];
+    e[0] = {b, a, owner, -1, -1, offset_s};
+    e[1] = {a, b, owner, -1, -1, -offset_s};
+  }
   int edgeCount() const { return static_cast<int>(edges_.size()); }
 
   // Least solution from scratch over the hard edges and the soft edges switched on. False on a
