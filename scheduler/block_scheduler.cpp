@@ -474,9 +474,14 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
 void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
   origin_ = 0;
   if (shiftsToOrigin()) origin_ = g.addNode(ConstraintGraph::kNoOwner);
+  // Every kept behaviour's points at once, then each run given its owner.
+  int points = 0;
+  for (BehaviorState& st : state_)
+    if (!st.dropped) st.first_node = g.nodeCount() + points, points += static_cast<int>(st.key_count);
+  g.addNodes(points, ConstraintGraph::kNoOwner);
   for (size_t i = 0; i < state_.size(); ++i) {
-    BehaviorState& st = state_[i];
-    if (!st.dropped) st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(static_cast<int>(i)));
+    const BehaviorState& st = state_[i];
+    if (!st.dropped) g.setBoundOwner(st.first_node, static_cast<int>(st.key_count), owners_.internal(static_cast<int>(i)));
   }
   std::vector<int>& node = x_.node;
   node.resize(static_cast<size_t>(g.nodeCount()));

@@ -34,6 +34,11 @@ class ConstraintGraph {
   int addNode(int owner) { return add(true, owner); }
   // count such nodes at once (a behaviour's sync points); returns the first.
   int addNodes(int count, int owner);
+  // Nodes first..first + count - 1 (made by addNodes()) owned by owner from now on.
+  void setBoundOwner(int first, int count, int owner) {
+    Node* const node = nodes_v_.data() + first;
+    for (int i = 0; i < count; ++i) node[i].bound_owner = owner;
+  }
   int nodeCount() const { return nodes_; }
 
   // t[to] >= t[from] + weight_s. Returns the edge index.

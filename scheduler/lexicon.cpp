@@ -87,16 +87,22 @@ bool typeNeedsLexeme(markup::BehaviorType type) {
 
 namespace {
 // Per type, its run of entries in kEntries (entries of a type are listed together): a lookup
-// scans only its type's entries.
+// scans only its type's entries, and a type whose lexeme is open none (its entry is the last
+// of its run without a lexeme, found here once).
 struct TypeRange {
   uint16_t first = 0, end = 0;
+  int16_t open_entry = -1;  // index in kEntries; -1 when there is none
 };
 constexpr std::array<TypeRange, markup::kBehaviorTypeCount> kTypeRanges = [] {
   std::array<TypeRange, markup::kBehaviorTypeCount> r{};
+  // Set here: with open_entry given a default member initializer instead, g++ 12 left r{}
+  // zero-filled, and every open type found the first entry.
+  for (TypeRange& t : r) t.open_entry = -1;
   for (size_t i = kEntries.size(); i-- > 0;) {
     TypeRange& t = r[static_cast<size_t>(kEntries[i].type)];
     if (t.end == 0) t.end = static_cast<uint16_t>(i + 1);
     t.first = static_cast<uint16_t>(i);
+    if (t.open_entry < 0 && kEntries[i].lexeme.empty()) t.open_entry = static_cast<int16_t>(i);
   }
   return r;
 }();
@@ -114,17 +120,10 @@ static_assert([] {
 
 const LexiconEntry* findLexiconEntry(markup::BehaviorType type, std::string_view lexeme) {
   const TypeRange& range = kTypeRanges[static_cast<size_t>(type)];
-  const LexiconEntry* fallback = nullptr;
-  const bool by_lexeme = typeNeedsLexeme(type);
-  for (size_t i = range.first; i < range.end; ++i) {
-    const LexiconEntry& e = kEntries[i];
-    if (by_lexeme) {
-      if (markup::sameName(e.lexeme, lexeme)) return &e;
-    } else if (e.lexeme.empty()) {
-      fallback = &e;
-    }
-  }
-  return fallback;
+  if (!typeNeedsLexeme(type)) return range.open_entry < 0 ? nullptr : &kEntries[static_cast<size_t>(range.open_entry)];
+  for (size_t i = range.first; i < range.end; ++i)
+    if (markup::sameName(kEntries[i].lexeme, lexeme)) return &kEntries[i];
+  return nullptr;
 }
 
 std::span<const LexiconEntry> lexiconEntries() { return kEntries; }
