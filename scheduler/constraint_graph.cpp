@@ -199,11 +199,12 @@ bool ConstraintGraph::mayFit(int soft_edge) {
   // Edge soft_edge is b->a with weight offset, for t[a] == t[b] + offset; the next edge is a->b.
   const Edge* const e = &edges_[static_cast<size_t>(soft_edge)];
   const int a = e[0].to, b = e[0].from;
-  double oa = 0.0, ob = 0.0;
-  if (find(a, oa) == find(b, ob) && std::abs(oa - ob - e[0].weight) > kEps) return false;
+  // The latest-time test first: it reads four numbers, where the groups' test walks to roots.
   const double* const dist = dist_.data();
   const double* const latest = latest_.data();
-  return !(dist[b] + e[0].weight > latest[a] + kEps) && !(dist[a] + e[1].weight > latest[b] + kEps);
+  if (dist[b] + e[0].weight > latest[a] + kEps || dist[a] + e[1].weight > latest[b] + kEps) return false;
+  double oa = 0.0, ob = 0.0;
+  return !(find(a, oa) == find(b, ob) && std::abs(oa - ob - e[0].weight) > kEps);
 }
 
 void ConstraintGraph::link(std::span<const int> soft_equalities) {
