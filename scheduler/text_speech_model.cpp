@@ -28,6 +28,14 @@ constexpr std::array<uint8_t, 256> kClasses = [] {
   for (unsigned char c : {'a', 'e', 'i', 'o', 'u', 'y'}) t[c] = t[c - 32] = kLetter | kVowel;
   return t;
 }();
+// The pause after a word, by its last character.
+enum Pause : uint8_t { kNoPause = 0, kComma = 1, kSentence = 2 };
+constexpr std::array<uint8_t, 256> kPauses = [] {
+  std::array<uint8_t, 256> t{};
+  for (unsigned char c : {',', ';', ':'}) t[c] = kComma;
+  for (unsigned char c : {'.', '!', '?'}) t[c] = kSentence;
+  return t;
+}();
 // Only for the letters kept by SyllableCounter (0 = none yet).
 bool isVowel(char c) { return (kClasses[static_cast<unsigned char>(c)] & kVowel) != 0; }
 
@@ -146,7 +154,9 @@ int wordSyllables(const unsigned char* p, const Window& w, int s, int e) {
     return counter.count();
   }
   // Bit s - 1 is a space (or before the text): no vowel shifts in at the word's start.
-  const int groups = bitCount(w.group & word);
+  // A word has a few vowel groups: a bit at a time costs less than bitCount() here.
+  int groups = 0;
+  for (uint64_t g = w.group & word; g != 0; g &= g - 1) ++groups;
   const int count = last - first + 1;
   auto lowerAt = [&](int i) { return static_cast<char>(p[i] | 0x20); };
   return syllableCount(count, digits, groups, lowerAt(last), count > 1 ? lowerAt(last - 1) : 0,
@@ -193,8 +203,7 @@ void TextSpeechModel::wordStarts(std::string_view text, std::span<const markup::
   const size_t n = text.size();
   auto addWord = [&](int syl, unsigned char last) {
     double slot = syl * kSyllable_s + (syl > 0 ? kWordGap_s : 0.0);
-    if (last == ',' || last == ';' || last == ':') slot += kCommaPause_s;
-    else if (last == '.' || last == '!' || last == '?') slot += kSentencePause_s;
+    if (const uint8_t pause = kPauses[last]; pause != 0) slot += pause == kComma ? kCommaPause_s : kSentencePause_s;
     starts.push_back(t);
     t += slot;
     if (rated) slots.push_back(slot);
