@@ -163,9 +163,9 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
 
 class BlockSolver {
  public:
-  BlockSolver(std::shared_ptr<const markup::Block> block, const BlockContext& ctx, markup::Diagnostics& diag,
-              Scratch& scratch)
-      : block_(std::move(block)), b_(*block_), ctx_(ctx), diag_(diag), owners_{static_cast<int>(b_.behaviors.size())},
+  // block outlives the solver (the caller's plan holds it).
+  BlockSolver(const markup::Block& block, const BlockContext& ctx, markup::Diagnostics& diag, Scratch& scratch)
+      : b_(block), ctx_(ctx), diag_(diag), owners_{static_cast<int>(b_.behaviors.size())},
         x_(scratch), state_(scratch.state) {}
 
   bool run(BlockPlan& out);
@@ -252,7 +252,6 @@ class BlockSolver {
   int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // declareSoft()
   uint64_t work_ = 0;  // solver work of the failed attempts and local graphs so far
 
-  std::shared_ptr<const markup::Block> block_;
   const markup::Block& b_;
   const BlockContext& ctx_;
   markup::Diagnostics& diag_;
@@ -1022,9 +1021,9 @@ std::vector<std::string> syncKeys(const markup::Behavior& behavior, const Speech
 
 bool scheduleBlock(std::shared_ptr<const markup::Block> block, const BlockContext& context, BlockPlan& out,
                    markup::Diagnostics& diagnostics) {
-  out.block = block;
+  out.block = std::move(block);
   thread_local Scratch scratch;
-  BlockSolver solver(block, context, diagnostics, scratch);
+  BlockSolver solver(*out.block, context, diagnostics, scratch);
   return solver.run(out);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "scheduler/block_scheduler.h"
 #include "scheduler/constraint_graph.h"
@@ -110,6 +111,47 @@ TEST_CASE("constraintGraphSoftEdgesRejectConflictAndRestore") {
   // The rejected edges stay off: a fresh solve gives the same times.
   REQUIRE(g.solve());
   CHECK(g.times()[b] == doctest::Approx(3.5));
+}
+
+// Soft equalities declared out of id order (addSoftEqualities, then setSoftEquality in any
+// order) make the graph that addSoftEquality() in id order makes: same ids, same answers.
+TEST_CASE("constraintGraphSoftEqualitiesDeclaredOutOfOrderMatchInOrder") {
+  struct Soft {
+    int a, b;
+    double offset;
+  };
+  const Soft soft[] = {{2, 1, 1.5}, {3, 2, 0.5}, {3, 1, 3.0}, {2, 1, 0.25}};
+  auto build = [&](ConstraintGraph& g, bool out_of_order) {
+    for (int i = 0; i < 3; ++i) g.addNode(0);
+    g.addEdge(1, 2, 0.5, 0);
+    g.addEdge(2, 3, 0.5, 0);
+    g.addEdge(3, 0, -4.0, 0);  // 3 <= 4
+    std::vector<int> ids;
+    if (out_of_order) {
+      const int first = g.addSoftEqualities(4);
+      for (int k : {2, 0, 3, 1}) g.setSoftEquality(first + 2 * k, soft[k].a, soft[k].b, soft[k].offset, 10 + k);
+      for (int k = 0; k < 4; ++k) ids.push_back(first + 2 * k);
+    } else {
+      for (int k = 0; k < 4; ++k) ids.push_back(g.addSoftEquality(soft[k].a, soft[k].b, soft[k].offset, 10 + k));
+    }
+    return ids;
+  };
+  ConstraintGraph in_order, out_of_order;
+  const std::vector<int> ids = build(in_order, false);
+  REQUIRE(build(out_of_order, true) == ids);
+  REQUIRE(in_order.solve());
+  REQUIRE(out_of_order.solve());
+  for (int id : ids) {
+    CAPTURE(id);
+    CHECK(in_order.mayFit(id) == out_of_order.mayFit(id));
+    const int one[1] = {id};
+    const bool fits = in_order.enable(one);
+    CHECK(out_of_order.enable(one) == fits);
+    CHECK(in_order.times() == out_of_order.times());
+  }
+  // 2 == 1 + 1.5 and 3 == 2 + 0.5 fit; 3 == 1 + 3 then contradicts them, 2 == 1 + 0.25 too.
+  CHECK(in_order.times()[3] == doctest::Approx(2.0));
+  CHECK(in_order.work() == out_of_order.work());
 }
 
 TEST_CASE("constraintGraphRulesOutSoftEqualitiesAgainstRigidGroups") {
