@@ -161,6 +161,41 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   return count;
 }
 
+// A lexicon entry's segments between its type's default points, as prepare() makes them for a
+// behaviour without head iterations or a wait duration, and how many fall in each tier: made
+// once per entry, copied per behaviour.
+struct EntrySegments {
+  static constexpr size_t kMax = 8;
+  Segment segments[kMax];
+  size_t count = 0;
+  uint32_t tier_count[kTierCount] = {};
+};
+
+const EntrySegments& entrySegments(const LexiconEntry& lex) {
+  static const std::vector<EntrySegments> table = [] {
+    const auto entries = lexiconEntries();
+    std::vector<EntrySegments> t(entries.size());
+    for (size_t i = 0; i < entries.size(); ++i) {
+      const LexiconEntry& e = entries[i];
+      EntrySegments& out = t[i];
+      // A type with more points than kMax + 1 has no template (count 0): prepare() makes its
+      // segments one by one.
+      const size_t count = markup::defaultSyncPoints(e.type).size() - 1;
+      if (count > EntrySegments::kMax) continue;
+      out.count = count;
+      const size_t last_phase = static_cast<size_t>(e.phase_count - 1);
+      for (size_t p = 0; p < out.count; ++p) {
+        const PhaseSpec& ph = e.phases[std::min(p, last_phase)];
+        const int tier = ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier;
+        out.segments[p] = {ph.min_s, ph.default_s, ph.max_s, tier, -1};
+        ++out.tier_count[tier];
+      }
+    }
+    return t;
+  }();
+  return table[static_cast<size_t>(&lex - lexiconEntries().data())];
+}
+
 class BlockSolver {
  public:
   // block outlives the solver (the caller's plan holds it).
@@ -347,6 +382,12 @@ void BlockSolver::prepare() {
     if (stroke < points.size()) x_.keys.insert(x_.keys.end(), points.begin() + stroke + 1, points.end());
     st.key_count = static_cast<uint32_t>(x_.keys.size()) - st.first_key;
     // Segments follow the lexicon's phases; head iterations sit inside the stroke.
+    if (const EntrySegments& from = entrySegments(*lex);
+        stroke == points.size() && beh.type != BehaviorType::Wait && from.count + 1 == points.size()) {
+      x_.segments.insert(x_.segments.end(), from.segments, from.segments + from.count);
+      for (int tier = 0; tier < kTierCount; ++tier) st.tier_segments[tier] = from.tier_count[tier];
+      continue;
+    }
     const size_t last_phase = static_cast<size_t>(lex->phase_count - 1);
     const double wait = beh.type == BehaviorType::Wait ? std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0))) : 0.0;
     for (size_t p = 0; p + 1 < points.size(); ++p) {
