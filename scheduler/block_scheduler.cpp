@@ -161,6 +161,17 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   return count;
 }
 
+// The segment of phase p of a lexicon entry (the last phase stands for any further ones), with
+// default_s as its default length.
+Segment phaseSegment(const LexiconEntry& lex, size_t p, double default_s) {
+  const PhaseSpec& ph = lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))];
+  return {ph.min_s, default_s, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier, -1};
+}
+// The default length of phase p of a lexicon entry.
+double phaseDefault(const LexiconEntry& lex, size_t p) {
+  return lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))].default_s;
+}
+
 // A lexicon entry's segments between its type's default points, as prepare() makes them for a
 // behaviour without head iterations or a wait duration, and how many fall in each tier: made
 // once per entry, copied per behaviour.
@@ -183,12 +194,9 @@ const EntrySegments& entrySegments(const LexiconEntry& lex) {
       const size_t count = markup::defaultSyncPoints(e.type).size() - 1;
       if (count > EntrySegments::kMax) continue;
       out.count = count;
-      const size_t last_phase = static_cast<size_t>(e.phase_count - 1);
       for (size_t p = 0; p < out.count; ++p) {
-        const PhaseSpec& ph = e.phases[std::min(p, last_phase)];
-        const int tier = ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier;
-        out.segments[p] = {ph.min_s, ph.default_s, ph.max_s, tier, -1};
-        ++out.tier_count[tier];
+        out.segments[p] = phaseSegment(e, p, phaseDefault(e, p));
+        ++out.tier_count[out.segments[p].tier];
       }
     }
     return t;
@@ -388,12 +396,10 @@ void BlockSolver::prepare() {
       for (int tier = 0; tier < kTierCount; ++tier) st.tier_segments[tier] = from.tier_count[tier];
       continue;
     }
-    const size_t last_phase = static_cast<size_t>(lex->phase_count - 1);
     const double wait = beh.type == BehaviorType::Wait ? std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0))) : 0.0;
     for (size_t p = 0; p + 1 < points.size(); ++p) {
-      const PhaseSpec& ph = lex->phases[std::min(p, last_phase)];
-      const double def = beh.type == BehaviorType::Wait ? wait : ph.default_s;
-      segment(ph.min_s, def, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier);
+      const Segment s = phaseSegment(*lex, p, beh.type == BehaviorType::Wait ? wait : phaseDefault(*lex, p));
+      segment(s.min_s, s.default_s, s.max_s, s.tier);
       if (p == stroke)
         for (int r = 1; r < reps; ++r) segment(lex->cycle_s * 0.25, lex->cycle_s, 1e9, kMotionTier);
     }
@@ -752,8 +758,7 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   };
   for (int tier = first_tier; tier < kTierCount; ++tier) {
     soft.clear();
-    for (int e = tier_first_edge_[tier]; e < tier_end_edge_[tier]; e += 2)
-      if (g.mayFit(e)) soft.push_back(e);
+    g.appendMayFit(tier_first_edge_[tier], tier_end_edge_[tier], soft);
     if (soft.empty() || g.enable(soft)) continue;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped || g.work() > kSoftWorkBudget) continue;

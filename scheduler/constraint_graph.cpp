@@ -207,6 +207,11 @@ bool ConstraintGraph::mayFit(int soft_edge) {
   return !(find(a, oa) == find(b, ob) && std::abs(oa - ob - e[0].weight) > kEps);
 }
 
+void ConstraintGraph::appendMayFit(int first, int end, std::vector<int>& out) {
+  for (int e = first; e < end; e += 2)
+    if (mayFit(e)) out.push_back(e);
+}
+
 void ConstraintGraph::link(std::span<const int> soft_equalities) {
   for (int first : soft_equalities)
     for (int e = first; e < first + 2; ++e) {

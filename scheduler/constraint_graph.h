@@ -87,6 +87,9 @@ class ConstraintGraph {
   // nothing: enable() decides. A cheap test, so that a tier of defaults is not tried as a whole
   // only to fail. Only after a successful solve().
   bool mayFit(int soft_equality);
+  // Appends to out, in order, the soft equalities first, first + 2, ... before end that
+  // mayFit(): a tier's run of ids tested in one call.
+  void appendMayFit(int first, int end, std::vector<int>& out);
   // Per node, the latest time the hard edges allow (+infinity when nothing bounds it), as of
   // the last solve().
   const std::vector<double>& latest() const { return latest_; }
