@@ -35,6 +35,7 @@ struct BehaviorState {
   bool dropped = false;
   uint32_t first_key = 0, key_count = 0, first_segment = 0;
   uint32_t first_binding = 0;  // into Scratch::bindings, one per Behavior::syncs entry
+  uint32_t tier_segments[kTierCount] = {};  // its segments per tier (declareSoft)
   int first_node = 0;
 };
 
@@ -160,11 +161,54 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   return count;
 }
 
+// The segment of phase p of a lexicon entry (the last phase stands for any further ones), with
+// default_s as its default length.
+Segment phaseSegment(const LexiconEntry& lex, size_t p, double default_s) {
+  const PhaseSpec& ph = lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))];
+  return {ph.min_s, default_s, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier, -1};
+}
+// The default length of phase p of a lexicon entry.
+double phaseDefault(const LexiconEntry& lex, size_t p) {
+  return lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))].default_s;
+}
+
+// A lexicon entry's segments between its type's default points, as prepare() makes them for a
+// behaviour without head iterations or a wait duration, and how many fall in each tier: made
+// once per entry, copied per behaviour.
+struct EntrySegments {
+  static constexpr size_t kMax = 8;
+  Segment segments[kMax];
+  size_t count = 0;
+  uint32_t tier_count[kTierCount] = {};
+};
+
+const EntrySegments& entrySegments(const LexiconEntry& lex) {
+  static const std::vector<EntrySegments> table = [] {
+    const auto entries = lexiconEntries();
+    std::vector<EntrySegments> t(entries.size());
+    for (size_t i = 0; i < entries.size(); ++i) {
+      const LexiconEntry& e = entries[i];
+      EntrySegments& out = t[i];
+      // A type with more points than kMax + 1 has no template (count 0): prepare() makes its
+      // segments one by one.
+      const size_t count = markup::defaultSyncPoints(e.type).size() - 1;
+      if (count > EntrySegments::kMax) continue;
+      out.count = count;
+      for (size_t p = 0; p < out.count; ++p) {
+        out.segments[p] = phaseSegment(e, p, phaseDefault(e, p));
+        ++out.tier_count[out.segments[p].tier];
+      }
+    }
+    return t;
+  }();
+  return table[static_cast<size_t>(&lex - lexiconEntries().data())];
+}
+
 class BlockSolver {
  public:
-  BlockSolver(std::shared_ptr<const markup::Block> block, const BlockContext& ctx, markup::Diagnostics& diag,
-              Scratch& scratch)
-      : block_(std::move(block)), b_(*block_), ctx_(ctx), diag_(diag), owners_{static_cast<int>(b_.behaviors.size())},
+  // block outlives the solver (the caller's plan holds it).
+  BlockSolver(const markup::Block& block, const BlockContext& ctx, markup::Diagnostics& diag, Scratch& scratch)
+      : b_(block), ctx_(ctx), diag_(diag), owners_{static_cast<int>(b_.behaviors.size())},
         x_(scratch), state_(scratch.state) {}
 
   bool run(BlockPlan& out);
@@ -251,7 +295,6 @@ class BlockSolver {
   int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // declareSoft()
   uint64_t work_ = 0;  // solver work of the failed attempts and local graphs so far
 
-  std::shared_ptr<const markup::Block> block_;
   const markup::Block& b_;
   const BlockContext& ctx_;
   markup::Diagnostics& diag_;
@@ -280,8 +323,10 @@ void BlockSolver::prepare() {
     for (size_t i = 0; i < behs.size(); ++i) x_.index.emplace_back(behs[i].id, static_cast<int>(i));
     std::sort(x_.index.begin(), x_.index.end());  // (id, index): ties keep document order
   }
+  BehaviorState* current = nullptr;
   auto segment = [&](double min_s, double default_s, double max_s, int tier) {
     x_.segments.push_back({min_s, default_s, max_s, tier, -1});
+    ++current->tier_segments[tier];
   };
   size_t binding_count = 0;
   for (size_t i = 0; i < behs.size(); ++i) {
@@ -292,6 +337,7 @@ void BlockSolver::prepare() {
   for (size_t i = 0; i < behs.size(); ++i) {
     const auto& beh = behs[i];
     BehaviorState& st = state_[i];
+    current = &st;
     st.first_key = static_cast<uint32_t>(x_.keys.size());
     st.first_segment = static_cast<uint32_t>(x_.segments.size());
     const LexiconEntry* lex = findLexiconEntry(beh.type, beh.lexeme);
@@ -344,12 +390,16 @@ void BlockSolver::prepare() {
     if (stroke < points.size()) x_.keys.insert(x_.keys.end(), points.begin() + stroke + 1, points.end());
     st.key_count = static_cast<uint32_t>(x_.keys.size()) - st.first_key;
     // Segments follow the lexicon's phases; head iterations sit inside the stroke.
-    const size_t last_phase = static_cast<size_t>(lex->phase_count - 1);
+    if (const EntrySegments& from = entrySegments(*lex);
+        stroke == points.size() && beh.type != BehaviorType::Wait && from.count + 1 == points.size()) {
+      x_.segments.insert(x_.segments.end(), from.segments, from.segments + from.count);
+      for (int tier = 0; tier < kTierCount; ++tier) st.tier_segments[tier] = from.tier_count[tier];
+      continue;
+    }
     const double wait = beh.type == BehaviorType::Wait ? std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0))) : 0.0;
     for (size_t p = 0; p + 1 < points.size(); ++p) {
-      const PhaseSpec& ph = lex->phases[std::min(p, last_phase)];
-      const double def = beh.type == BehaviorType::Wait ? wait : ph.default_s;
-      segment(ph.min_s, def, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier);
+      const Segment s = phaseSegment(*lex, p, beh.type == BehaviorType::Wait ? wait : phaseDefault(*lex, p));
+      segment(s.min_s, s.default_s, s.max_s, s.tier);
       if (p == stroke)
         for (int r = 1; r < reps; ++r) segment(lex->cycle_s * 0.25, lex->cycle_s, 1e9, kMotionTier);
     }
@@ -470,9 +520,14 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
 void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
   origin_ = 0;
   if (shiftsToOrigin()) origin_ = g.addNode(ConstraintGraph::kNoOwner);
+  // Every kept behaviour's points at once, then each run given its owner.
+  int points = 0;
+  for (BehaviorState& st : state_)
+    if (!st.dropped) st.first_node = g.nodeCount() + points, points += static_cast<int>(st.key_count);
+  g.addNodes(points, ConstraintGraph::kNoOwner);
   for (size_t i = 0; i < state_.size(); ++i) {
-    BehaviorState& st = state_[i];
-    if (!st.dropped) st.first_node = g.addNodes(static_cast<int>(st.key_count), owners_.internal(static_cast<int>(i)));
+    const BehaviorState& st = state_[i];
+    if (!st.dropped) g.setBoundOwner(st.first_node, static_cast<int>(st.key_count), owners_.internal(static_cast<int>(i)));
   }
   std::vector<int>& node = x_.node;
   node.resize(static_cast<size_t>(g.nodeCount()));
@@ -609,23 +664,34 @@ void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
   }
 }
 
-// Declared tier by tier, so that each tier's soft equalities are one run of edge ids (every
-// other id: an equality is two edges), in behaviour and segment order.
-// One pass over the segments per tier: cheaper than sorting them into tiers first.
+// Declared so that each tier's soft equalities are one run of edge ids (every other id: an
+// equality is two edges), in behaviour and segment order: the runs are laid out from the
+// behaviours' segment counts per tier, then filled in one pass over the segments.
 void BlockSolver::declareSoft(ConstraintGraph& g) {
+  int count[kTierCount] = {};
+  for (const BehaviorState& st : state_)
+    if (!st.dropped)
+      for (int tier = 0; tier < kTierCount; ++tier) count[tier] += static_cast<int>(st.tier_segments[tier]);
+  int next[kTierCount];
+  int edge = g.addSoftEqualities(count[kSpeechTier] + count[kMotionTier] + count[kHoldTier]);
   for (int tier = 0; tier < kTierCount; ++tier) {
-    tier_first_edge_[tier] = g.edgeCount();
-    for (size_t i = 0; i < state_.size(); ++i) {
-      const BehaviorState& st = state_[i];
-      if (st.dropped || st.key_count == 0) continue;
-      // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
-      Segment* seg = x_.segments.data() + st.first_segment;
-      Segment* const end = seg + (st.key_count - 1);
-      const int owner = owners_.internal(static_cast<int>(i));
-      for (int from = st.first_node; seg != end; ++seg, ++from)
-        if (seg->tier == tier) seg->soft_edge = g.addSoftEquality(nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
+    tier_first_edge_[tier] = next[tier] = edge;
+    edge += 2 * count[tier];
+    tier_end_edge_[tier] = edge;
+  }
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const BehaviorState& st = state_[i];
+    if (st.dropped || st.key_count == 0) continue;
+    // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
+    Segment* seg = x_.segments.data() + st.first_segment;
+    Segment* const end = seg + (st.key_count - 1);
+    const int owner = owners_.internal(static_cast<int>(i));
+    for (int from = st.first_node; seg != end; ++seg, ++from) {
+      int& id = next[seg->tier];
+      seg->soft_edge = id;
+      g.setSoftEquality(id, nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
+      id += 2;
     }
-    tier_end_edge_[tier] = g.edgeCount();
   }
 }
 
@@ -692,8 +758,7 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   };
   for (int tier = first_tier; tier < kTierCount; ++tier) {
     soft.clear();
-    for (int e = tier_first_edge_[tier]; e < tier_end_edge_[tier]; e += 2)
-      if (g.mayFit(e)) soft.push_back(e);
+    g.appendMayFit(tier_first_edge_[tier], tier_end_edge_[tier], soft);
     if (soft.empty() || g.enable(soft)) continue;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped || g.work() > kSoftWorkBudget) continue;
@@ -1002,9 +1067,9 @@ std::vector<std::string> syncKeys(const markup::Behavior& behavior, const Speech
 
 bool scheduleBlock(std::shared_ptr<const markup::Block> block, const BlockContext& context, BlockPlan& out,
                    markup::Diagnostics& diagnostics) {
-  out.block = block;
+  out.block = std::move(block);
   thread_local Scratch scratch;
-  BlockSolver solver(block, context, diagnostics, scratch);
+  BlockSolver solver(*out.block, context, diagnostics, scratch);
   return solver.run(out);
 }
 

@@ -34,6 +34,11 @@ class ConstraintGraph {
   int addNode(int owner) { return add(true, owner); }
   // count such nodes at once (a behaviour's sync points); returns the first.
   int addNodes(int count, int owner);
+  // Nodes first..first + count - 1 (made by addNodes()) owned by owner from now on.
+  void setBoundOwner(int first, int count, int owner) {
+    Node* const node = nodes_v_.data() + first;
+    for (int i = 0; i < count; ++i) node[i].bound_owner = owner;
+  }
   int nodeCount() const { return nodes_; }
 
   // t[to] >= t[from] + weight_s. Returns the edge index.
@@ -45,6 +50,22 @@ class ConstraintGraph {
   }
   // The same, declared soft: off until enable(). Returns its id (the first edge index).
   int addSoftEquality(int a, int b, double offset_s, int owner) { return addPair(a, b, offset_s, owner, true); }
+  // Room for count soft equalities at once, ids first, first + 2, ... (returned: first), each
+  // to be declared by setSoftEquality() before the graph is solved: a caller that declares
+  // them out of id order (the block scheduler, tier by tier in one pass) gets the ids that
+  // addSoftEquality() calls in id order would have given.
+  int addSoftEqualities(int count) {
+    const int first = static_cast<int>(edges_.size());
+    edges_.resize(edges_.size() + 2 * static_cast<size_t>(count));
+    return first;
+  }
+  // Declares soft equality id (from addSoftEqualities()) as addSoftEquality(a, b, offset_s,
+  // owner) would.
+  void setSoftEquality(int id, int a, int b, double offset_s, int owner) {
+    Edge* const e = &edges_[static_cast<size_t>(id)];
+    e[0] = {b, a, owner, -1, -1, offset_s};
+    e[1] = {a, b, owner, -1, -1, -offset_s};
+  }
   int edgeCount() const { return static_cast<int>(edges_.size()); }
 
   // Least solution from scratch over the hard edges and the soft edges switched on. False on a
@@ -66,6 +87,9 @@ class ConstraintGraph {
   // nothing: enable() decides. A cheap test, so that a tier of defaults is not tried as a whole
   // only to fail. Only after a successful solve().
   bool mayFit(int soft_equality);
+  // Appends to out, in order, the soft equalities first, first + 2, ... before end that
+  // mayFit(): a tier's run of ids tested in one call.
+  void appendMayFit(int first, int end, std::vector<int>& out);
   // Per node, the latest time the hard edges allow (+infinity when nothing bounds it), as of
   // the last solve().
   const std::vector<double>& latest() const { return latest_; }
