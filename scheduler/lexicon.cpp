@@ -95,8 +95,9 @@ struct TypeRange {
 };
 constexpr std::array<TypeRange, markup::kBehaviorTypeCount> kTypeRanges = [] {
   std::array<TypeRange, markup::kBehaviorTypeCount> r{};
-  // Set here: with open_entry given a default member initializer instead, g++ 12 left r{}
-  // zero-filled, and every open type found the first entry.
+  // Set here as well: g++ 12 leaves r{} zero-filled in this constant-evaluated lambda despite
+  // the default member initializer, and every open type then finds the first entry (the
+  // lexicon test catches it).
   for (TypeRange& t : r) t.open_entry = -1;
   for (size_t i = kEntries.size(); i-- > 0;) {
     TypeRange& t = r[static_cast<size_t>(kEntries[i].type)];
