@@ -157,6 +157,10 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
   return scan;
 }
 
+void LineIndex::spaceOutLineBreaks(char* copy) const {
+  for (size_t h = 1; h < starts_.size(); ++h) copy[starts_[h] - 1] = ' ';
+}
+
 SourcePos LineIndex::search(size_t offset) const {
   if (starts_.empty()) return {};
   offset = std::min(offset, text_.size());
@@ -187,6 +191,30 @@ SourcePos LineIndex::search(size_t offset) const {
   return {static_cast<uint32_t>(line), column};
 }
 
+namespace {
+
+// Whether the root element is an unprefixed <bml> or <act> (the BML reader's roots), read from
+// the bytes before parsing: after white space and an XML declaration, nothing else (a comment, a
+// DOCTYPE, a prefix) before it. False when in doubt.
+bool startsWithBmlRoot(std::string_view text) {
+  size_t i = 0;
+  const auto skipSpace = [&] {
+    while (i < text.size() && isXmlSpace(text[i])) ++i;
+  };
+  skipSpace();
+  if (text.substr(i, 5) == "<?xml") {
+    const size_t end = text.find("?>", i);
+    if (end == std::string_view::npos) return false;
+    i = end + 2;
+    skipSpace();
+  }
+  const std::string_view tag = text.substr(i, 5);
+  if (tag.size() < 5 || !(tag.starts_with("<bml") || tag.starts_with("<act"))) return false;
+  return isXmlSpace(tag[4]) || tag[4] == '>' || tag[4] == '/';
+}
+
+}  // namespace
+
 bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostics& out) {
   file_ = file;
   text_ = bytes;
@@ -203,14 +231,38 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     heap_.reset(new char[buffer_size_]);
     buffer_ = heap_.get();
   }
-  if (buffer_size_ > 0) std::memcpy(buffer_, bytes.data(), buffer_size_);
   // parse_ws_pcdata keeps the spaces between speech markers; readers skip whitespace-only text.
   // No parse_doctype: a DOCTYPE is skipped, never expanded. parse_escapes and parse_eol only
   // act on a '&' or a '\r': a text with neither is parsed the same without them, and faster.
-  unsigned options = pugi::parse_cdata | pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
-  if (scan.amp_or_cr) options |= pugi::parse_escapes | pugi::parse_eol;
+  // parse_wconv_attribute turns each tab, newline and '\r' of an attribute value into a space.
+  const unsigned general = pugi::parse_cdata | pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
+  unsigned options = general;
+  bool spaced_out = false;  // the copy's tabs and newlines are spaces (below)
+  if (scan.amp_or_cr) {
+    options |= pugi::parse_escapes | pugi::parse_eol;
+    if (buffer_size_ > 0) std::memcpy(buffer_, bytes.data(), buffer_size_);
+  } else if (startsWithBmlRoot(text_)) {
+    // Without a '&' or a '\r', an attribute value is its bytes with tabs and newlines made
+    // spaces: made so here, in the copy, pugixml's plain (cheaper) attribute scan gives the
+    // same values. The copy's text nodes change too, which only the BML reader may see: it
+    // reads text (speech) through white-space normalisation alone, where a tab or newline and
+    // a space are the same.
+    std::memcpy(buffer_, bytes.data(), buffer_size_);
+    lines_.spaceOutLineBreaks(buffer_);
+    if (std::memchr(buffer_, '\t', buffer_size_) != nullptr) std::replace(buffer_, buffer_ + buffer_size_, '\t', ' ');
+    options &= ~pugi::parse_wconv_attribute;
+    spaced_out = true;
+  } else if (buffer_size_ > 0) {
+    std::memcpy(buffer_, bytes.data(), buffer_size_);
+  }
   pugi::xml_parse_result result =
       doc_.load_buffer_inplace(buffer_, buffer_size_, options, pugi::encoding_utf8);
+  if (!result && spaced_out) {
+    // Parsed again as the general path would, so that a malformed document is reported
+    // exactly as it is without the shortcut.
+    std::memcpy(buffer_, bytes.data(), buffer_size_);
+    result = doc_.load_buffer_inplace(buffer_, buffer_size_, general, pugi::encoding_utf8);
+  }
   if (!result) {
     size_t offset = result.offset < 0 ? 0 : static_cast<size_t>(result.offset);
     // A mismatched end tag is reported at its name; point at its '<' as for any element.

@@ -44,6 +44,8 @@ class LineIndex {
   // Indexes text in the same pass that validates it: the text is scanned once, stopping at the
   // first bad byte (whose position can still be asked for).
   Scan build(std::string_view text);
+  // Writes a space over each newline of copy, a copy of the text indexed.
+  void spaceOutLineBreaks(char* copy) const;
   SourcePos at(size_t offset) const {
     // Most positions are asked for on the line of the one before (an element's attributes)
     // or on the next line (the next element): answered here without a search.

@@ -182,4 +182,48 @@ TEST_CASE("anEntityOrCarriageReturnIsDecodedWhereverItFallsInTheScan") {
   }
 }
 
+TEST_CASE("tabsAndNewlinesInAttributeValuesReadAsSpacesWhicheverWayTheDocumentIsParsed") {
+  // A <bml> root with neither '&' nor '\r' has its tabs and newlines made spaces before
+  // parsing; a comment before the root, a '&' or a '\r' takes pugixml's own conversion. Every
+  // way, characterId (kept as written) shows the value pugixml's parse_wconv_attribute gives.
+  struct Case {
+    std::string value, expected;
+  };
+  for (const Case& c : {Case{"a\tb\nc", "a b c"}, Case{"\t\ta \n", "  a  "}, Case{"a\r\nb\rc", "a b c"},
+                        Case{"a&#9;b\tc", "a\tb c"}, Case{"a&amp;\nb", "a& b"}}) {
+    for (const std::string prefix : {"", "<?xml version=\"1.0\"?>\n", "<!-- x -->", "\t\n"}) {
+      const std::string text = prefix + "<bml\txmlns=\"http://www.bml-initiative.org/bml/bml-1.0\"\nid=\"b\" characterId=\"" +
+                               c.value + "\">\n\t<gaze\tid=\"z1\"\ttarget=\"cam\tera\"/>\n</bml>\n";
+      Diagnostics diags;
+      ReadOptions options;
+      options.file = "scan.bml";
+      const anima::markup::Document doc = anima::markup::readDocument(text, options, diags);
+      CAPTURE(text);
+      CHECK(diags.size() == 0);
+      REQUIRE(doc.blocks.size() == 1);
+      CHECK(doc.blocks[0].character == c.expected);
+      REQUIRE(doc.blocks[0].behaviors.size() == 1);
+      const anima::markup::Param* target = doc.blocks[0].behaviors[0].param("target");
+      REQUIRE(target != nullptr);
+      CHECK(target->text == "cam era");
+    }
+  }
+}
+
+TEST_CASE("aMalformedDocumentIsReportedAlikeWhicheverWayItIsParsed") {
+  // The same malformed second line after a <bml> root (parsed with its tabs and newlines made
+  // spaces, then again as any document) and after a comment (parsed as any document).
+  for (const std::string line : {"<gaze id=\"z1\ttarget=\"x\"/>", "<gaze id=\"z1\"\n/>\t</bml>", "<a\tb></a\n>",
+                                 "<gaze id=\"\n", "</bml\t>extra<"}) {
+    const std::string body = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b\">\n" + line + "\n";
+    const Diagnostics fast = read(body), general = read("<!---->\n" + body);
+    CAPTURE(line);
+    REQUIRE(fast.size() == 1);
+    REQUIRE(general.size() == 1);
+    CHECK(fast.items()[0].message == general.items()[0].message);
+    CHECK(fast.items()[0].pos.line + 1 == general.items()[0].pos.line);
+    CHECK(fast.items()[0].pos.column == general.items()[0].pos.column);
+  }
+}
+
 }  // TEST_SUITE
