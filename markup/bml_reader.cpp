@@ -287,7 +287,14 @@ void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
   for (pugi::xml_attribute a = el.first_attribute();; a = a.next_attribute()) {
     const char* const name_data = a.name();
     if (*name_data == 0) break;  // past the last attribute (a null handle's name is "")
-    const std::string_view name = shortString(name_data), value = shortString(a.value());
+    const char* const value_data = a.value();
+    // Parsed in place, `name="value"` written without spaces (nearly always) leaves the name's
+    // terminating NUL where the '=' was, two bytes before the value: then that is its end. With
+    // a space around the '=', that byte is the space or the '=' itself, and the name is measured.
+    const bool tight = value_data - name_data >= 3 && value_data[-2] == 0;
+    const std::string_view name = tight ? std::string_view(name_data, static_cast<size_t>(value_data - 2 - name_data))
+                                        : shortString(name_data);
+    const std::string_view value = shortString(value_data);
     const AttributeEntry entry{name.data(), name.size(), value.data(), value.size()};
     out.add(entry);
     switch (name.empty() ? 0 : name[0]) {

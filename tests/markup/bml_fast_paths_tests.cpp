@@ -3,6 +3,7 @@
 // and positions (markup/bml_constraints.cpp, bml_speech.cpp, behavior_types.cpp).
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -257,6 +258,39 @@ TEST_CASE("positionsOfBehavioursBindingsAndMarkersAreTheirOffsetsLineAndColumn")
   CHECK(b.behaviors[2].pos == expected("<head"));
   REQUIRE(b.behaviors[2].syncs.size() == 1);
   CHECK(b.behaviors[2].syncs[0].pos == expected("stroke=\"g1"));
+}
+
+TEST_CASE("attributesWrittenWithSpacesAroundTheirEqualsSignReadAsTightlyWrittenOnes") {
+  // The attribute scan takes a name's length from where its value starts when nothing lies
+  // between them but "=\""; with white space there it measures the name. Same block either way,
+  // positions aside (the spaces move the attributes), and no diagnostic.
+  const std::string tight =
+      kOpen + "<speech id=\"s1\"><text>a <sync id=\"tm1\"/>b</text></speech>\n"
+              "<gesture id=\"g1\" lexeme=\"BEAT\" mode=\"LEFT_HAND\" stroke=\"s1:tm1\" relax=\"s1:end\"/>\n"
+              "<gaze id=\"z1\" target=\"cam\" influence=\"HEAD\" start=\"0\"/>\n</bml>\n";
+  for (const std::string& eq : {std::string(" ="), std::string("= "), std::string(" = "), std::string("\n=\t")}) {
+    std::string spaced;
+    for (const char c : tight) {
+      if (c == '=') spaced += eq;
+      else spaced += c;
+    }
+    CAPTURE(spaced);
+    const Read a = read(tight), b = read(spaced);
+    CHECK(a.diags.size() == 0);
+    CHECK(b.diags.size() == 0);
+    REQUIRE(a.doc.blocks.size() == 1);
+    REQUIRE(b.doc.blocks.size() == 1);
+    const auto withoutPositions = [](std::string dump) {
+      for (size_t at = dump.find('@'); at != std::string::npos; at = dump.find('@', at + 1)) {
+        size_t end = at + 1;
+        while (end < dump.size() && (std::isdigit(static_cast<unsigned char>(dump[end])) || dump[end] == ':')) ++end;
+        dump.erase(at + 1, end - at - 1);
+      }
+      return dump;
+    };
+    CHECK(withoutPositions(dumpBlock(a.doc.blocks[0])) == withoutPositions(dumpBlock(b.doc.blocks[0])));
+    CHECK(b.doc.blocks[0].behaviors.size() == 3);
+  }
 }
 
 }  // TEST_SUITE
