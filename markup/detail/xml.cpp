@@ -154,6 +154,7 @@ LineIndex::Scan LineIndex::build(std::string_view text) {
 #endif
   if (i < n) scanBytes(i, n, scan);  // the tail, unless a bad byte stopped the scan (i is npos)
   if (scan.bad != std::string_view::npos) ascii_ = false;  // its column is counted in code points
+  starts_.seal(n + 1);  // past every offset of the last line (the text's end included)
   return scan;
 }
 

@@ -48,13 +48,15 @@ class LineIndex {
   void spaceOutLineBreaks(char* copy) const;
   SourcePos at(size_t offset) const {
     // Most positions are asked for on the line of the one before (an element's attributes)
-    // or on the next line (the next element): answered here without a search.
+    // or on the next line (the next element): answered here without a search. The two
+    // sentinels after the last line start (Starts::seal) spare the bounds checks.
     if (ascii_) {
-      for (size_t h = hint_, last = std::min(hint_ + 2, starts_.size()); h < last; ++h) {
-        if (offset < starts_[h]) break;
-        if (h + 1 == starts_.size() ? offset <= text_.size() : offset < starts_[h + 1]) {
-          hint_ = h;
-          return {static_cast<uint32_t>(h + 1), static_cast<uint32_t>(offset - starts_[h] + 1)};
+      const size_t* const line = starts_.begin() + hint_;
+      if (offset >= line[0]) {
+        if (offset < line[1]) return {static_cast<uint32_t>(hint_ + 1), static_cast<uint32_t>(offset - line[0] + 1)};
+        if (offset < line[2]) {
+          ++hint_;
+          return {static_cast<uint32_t>(hint_ + 1), static_cast<uint32_t>(offset - line[1] + 1)};
         }
       }
     }
@@ -92,6 +94,12 @@ class LineIndex {
     void push_back(size_t offset) {
       if (size_ == capacity_) grow();
       data_[size_++] = offset;
+    }
+    // Writes end twice after the last entry, not counted in size(): read as the starts of two
+    // lines after the last, they make at()'s tries of a line and the next need no bounds check.
+    void seal(size_t end) {
+      while (capacity_ - size_ < 2) grow();
+      data_[size_] = data_[size_ + 1] = end;
     }
 
    private:

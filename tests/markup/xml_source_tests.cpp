@@ -226,4 +226,33 @@ TEST_CASE("aMalformedDocumentIsReportedAlikeWhicheverWayItIsParsed") {
   }
 }
 
+TEST_CASE("everyOffsetOfAnAsciiTextHasItsLineAndColumnInAnyOrderOfAsking") {
+  // The index answers a position on the line last found or the next without a search, reading
+  // two sentinels past the last line start: texts of around the index's inline room of line
+  // starts (64) and empty last lines exercise the ends; offsets go forwards, backwards and by
+  // jumps, the text's end included.
+  for (const size_t lines : {size_t{1}, size_t{2}, size_t{62}, size_t{63}, size_t{64}, size_t{65}, size_t{130}}) {
+    for (const bool newline_at_end : {false, true}) {
+      std::string text;
+      for (size_t l = 0; l < lines; ++l) {
+        if (l > 0) text += '\n';
+        text += std::string(l % 5, 'x');
+      }
+      if (newline_at_end) text += '\n';
+      anima::markup::detail::LineIndex index;
+      index.build(text);
+      std::vector<size_t> order;
+      for (size_t o = 0; o <= text.size(); ++o) order.push_back(o);
+      for (size_t o = text.size() + 1; o-- > 0;) order.push_back(o);
+      for (size_t o = 0; o <= text.size(); o += 7) order.push_back((o * 31) % (text.size() + 1));
+      for (const size_t o : order) {
+        CAPTURE(lines);
+        CAPTURE(o);
+        CHECK(index.at(o) == expectedPos(text, o));
+      }
+      CHECK(index.at(text.size() + 3) == expectedPos(text, text.size()));  // past the end: the end
+    }
+  }
+}
+
 }  // TEST_SUITE
