@@ -62,10 +62,33 @@ void parseSchedule(benchmark::State& state, size_t bytes) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * totalBytes(blocks)));
 }
 
+// parseSchedule with a Composer of its own per block, so that nothing a block leaves is kept
+// after it is planned: against BM_ParseSchedule/10MB, what keeping every plan (as the CLI must)
+// costs in cold memory. Not a goal, a diagnostic (docs/BENCHMARKS.md, fifth run).
+void parseScheduleNoHistory(benchmark::State& state, size_t bytes) {
+  auto blocks = blocksOfSize(bytes);
+  anima::scheduler::TextSpeechModel speech;
+  anima::scheduler::Scene scene = anima::scheduler::defaultScene();
+  for (auto _ : state) {
+    for (const auto& b : blocks) {
+      anima::scheduler::Composer composer(speech, scene);
+      anima::markup::Diagnostics diags;
+      anima::markup::ReadOptions options;
+      options.file = "bench.bml";
+      auto doc = anima::markup::readDocument(b, options, diags);
+      for (auto& block : doc.blocks)
+        composer.submit(std::make_shared<const anima::markup::Block>(std::move(block)), options.file, 0.0, diags);
+      benchmark::DoNotOptimize(composer.plans().data());
+    }
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * totalBytes(blocks)));
+}
+
 void BM_PugixmlParse_1KB(benchmark::State& s) { pugixmlParse(s, 1000); }
 void BM_ParseSchedule_1KB(benchmark::State& s) { parseSchedule(s, 1000); }
 void BM_PugixmlParse_10MB(benchmark::State& s) { pugixmlParse(s, 10u << 20); }
 void BM_ParseSchedule_10MB(benchmark::State& s) { parseSchedule(s, 10u << 20); }
+void BM_ParseScheduleNoHistory_10MB(benchmark::State& s) { parseScheduleNoHistory(s, 10u << 20); }
 
 void BM_SubmitToFirstFeedback(benchmark::State& state) {
   const std::string block = anima::bench::typicalBlock(1);
@@ -87,4 +110,5 @@ BENCHMARK(BM_PugixmlParse_1KB)->Name("BM_PugixmlParse/1KB");
 BENCHMARK(BM_ParseSchedule_1KB)->Name("BM_ParseSchedule/1KB");
 BENCHMARK(BM_PugixmlParse_10MB)->Name("BM_PugixmlParse/10MB")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseSchedule_10MB)->Name("BM_ParseSchedule/10MB")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseScheduleNoHistory_10MB)->Name("BM_ParseScheduleNoHistory/10MB")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SubmitToFirstFeedback)->Unit(benchmark::kMicrosecond);

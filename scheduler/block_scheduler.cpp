@@ -161,15 +161,10 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   return count;
 }
 
-// The segment of phase p of a lexicon entry (the last phase stands for any further ones), with
-// default_s as its default length.
-Segment phaseSegment(const LexiconEntry& lex, size_t p, double default_s) {
+// The segment of phase p of a lexicon entry (the last phase stands for any further ones).
+Segment phaseSegment(const LexiconEntry& lex, size_t p) {
   const PhaseSpec& ph = lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))];
-  return {ph.min_s, default_s, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier, -1};
-}
-// The default length of phase p of a lexicon entry.
-double phaseDefault(const LexiconEntry& lex, size_t p) {
-  return lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))].default_s;
+  return {ph.min_s, ph.default_s, ph.max_s, ph.kind == PhaseKind::Hold ? kHoldTier : kMotionTier, -1};
 }
 
 // A lexicon entry's segments between its type's default points, as prepare() makes them for a
@@ -195,7 +190,7 @@ const EntrySegments& entrySegments(const LexiconEntry& lex) {
       if (count > EntrySegments::kMax) continue;
       out.count = count;
       for (size_t p = 0; p < out.count; ++p) {
-        out.segments[p] = phaseSegment(e, p, phaseDefault(e, p));
+        out.segments[p] = phaseSegment(e, p);
         ++out.tier_count[out.segments[p].tier];
       }
     }
@@ -398,8 +393,8 @@ void BlockSolver::prepare() {
     }
     const double wait = beh.type == BehaviorType::Wait ? std::max(0.0, beh.number("duration", beh.number("max-wait", 0.0))) : 0.0;
     for (size_t p = 0; p + 1 < points.size(); ++p) {
-      const Segment s = phaseSegment(*lex, p, beh.type == BehaviorType::Wait ? wait : phaseDefault(*lex, p));
-      segment(s.min_s, s.default_s, s.max_s, s.tier);
+      const Segment s = phaseSegment(*lex, p);
+      segment(s.min_s, beh.type == BehaviorType::Wait ? wait : s.default_s, s.max_s, s.tier);
       if (p == stroke)
         for (int r = 1; r < reps; ++r) segment(lex->cycle_s * 0.25, lex->cycle_s, 1e9, kMotionTier);
     }
