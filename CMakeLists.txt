@@ -100,7 +100,8 @@ anima_warnings(anima)
 if(ANIMA_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
-  add_executable(anima-bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench/main/bench_main.cpp)
+  add_executable(anima-bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench/main/bench_main.cpp
+                           ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/dom_walk.cpp)
   target_link_libraries(anima-bench PRIVATE anima_realizer ${ANIMA_PUGIXML} benchmark::benchmark)
   anima_warnings(anima-bench)
   # Instruction counts under callgrind (scripts/instruction_counts.sh).

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/loop/dom_walk.h"
 #include "bench/typical_block.h"
 #include "markup/reader.h"
 #include "realizer/session.h"
@@ -84,8 +85,41 @@ void parseScheduleNoHistory(benchmark::State& state, size_t bytes) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * totalBytes(blocks)));
 }
 
+// Diagnostics, not goals: the parts of BM_ParseSchedule/1KB measured in the same run, each as a
+// ratio to BM_PugixmlParse/1KB. domWalk is pugixml's parse plus the least walk of its DOM into
+// flat views (bench/loop/dom_walk.h), the floor under any reader built on pugixml; read is
+// readDocument alone (pugixml, the BML reader, the IR), without scheduling.
+void domWalk(benchmark::State& state, size_t bytes) {
+  auto blocks = blocksOfSize(bytes);
+  pugi::xml_document doc;
+  anima::bench::FlatBlock flat;
+  for (auto _ : state) {
+    for (const auto& b : blocks) {
+      doc.load_buffer(b.data(), b.size(), pugi::parse_default | pugi::parse_ws_pcdata);
+      benchmark::DoNotOptimize(anima::bench::walkBlock(doc, flat));
+    }
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * totalBytes(blocks)));
+}
+
+void readOnly(benchmark::State& state, size_t bytes) {
+  auto blocks = blocksOfSize(bytes);
+  for (auto _ : state) {
+    for (const auto& b : blocks) {
+      anima::markup::Diagnostics diags;
+      anima::markup::ReadOptions options;
+      options.file = "bench.bml";
+      auto doc = anima::markup::readDocument(b, options, diags);
+      benchmark::DoNotOptimize(doc.blocks.data());
+    }
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * totalBytes(blocks)));
+}
+
 void BM_PugixmlParse_1KB(benchmark::State& s) { pugixmlParse(s, 1000); }
 void BM_ParseSchedule_1KB(benchmark::State& s) { parseSchedule(s, 1000); }
+void BM_DomWalk_1KB(benchmark::State& s) { domWalk(s, 1000); }
+void BM_Read_1KB(benchmark::State& s) { readOnly(s, 1000); }
 void BM_PugixmlParse_10MB(benchmark::State& s) { pugixmlParse(s, 10u << 20); }
 void BM_ParseSchedule_10MB(benchmark::State& s) { parseSchedule(s, 10u << 20); }
 void BM_ParseScheduleNoHistory_10MB(benchmark::State& s) { parseScheduleNoHistory(s, 10u << 20); }
@@ -108,6 +142,8 @@ void BM_SubmitToFirstFeedback(benchmark::State& state) {
 
 BENCHMARK(BM_PugixmlParse_1KB)->Name("BM_PugixmlParse/1KB");
 BENCHMARK(BM_ParseSchedule_1KB)->Name("BM_ParseSchedule/1KB");
+BENCHMARK(BM_DomWalk_1KB)->Name("BM_DomWalk/1KB");
+BENCHMARK(BM_Read_1KB)->Name("BM_Read/1KB");
 BENCHMARK(BM_PugixmlParse_10MB)->Name("BM_PugixmlParse/10MB")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseSchedule_10MB)->Name("BM_ParseSchedule/10MB")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseScheduleNoHistory_10MB)->Name("BM_ParseScheduleNoHistory/10MB")->Unit(benchmark::kMillisecond);
