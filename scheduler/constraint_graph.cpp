@@ -102,7 +102,6 @@ bool ConstraintGraph::solve() {
   pass_[0] |= 1;
   pass_lo_ = 0;
   pass_hi_ = static_cast<int>(words) - 1;
-  watched_ = -1;
   bool ok = run(false, true);
   // Raised nodes were counted; reset them for the next run.
   std::fill(raise_state_.begin(), raise_state_.end(), 0);
@@ -128,6 +127,7 @@ void ConstraintGraph::computeLatest() {
     if (pass > nodes_) {
       clearQueues();
       std::fill(latest_.begin(), latest_.end(), kUnbounded);
+      latest_[0] = 0.0;
       return;
     }
     for (int w = pass_hi_; w >= pass_lo_; --w) {
@@ -274,8 +274,11 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   const bool copy = nodes_ <= kCopyNodes;
   if (seeds > 0) {
     // One equality with one side violated: every raise descends from that side's target, so a
-    // raise of the violated edge's source closes a positive cycle at once.
-    watched_ = soft_equalities.size() == 1 && seeds == 1 ? seed : -1;
+    // raise of the violated edge's source closes a positive cycle at once. When no cycle is
+    // wanted, the pin test of run() says so: the source's latest time is -infinity for the run.
+    const bool watch = !want_cycle && soft_equalities.size() == 1 && seeds == 1;
+    const double seed_latest = latest_[static_cast<size_t>(seed)];
+    if (watch) latest_[static_cast<size_t>(seed)] = -kUnbounded;
     if (copy) {
       saved_dist_.assign(dist_.begin(), dist_.end());
       saved_pred_.assign(pred_edge_.begin(), pred_edge_.end());
@@ -291,6 +294,7 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
       else
         std::fill(raise_state_.begin(), raise_state_.end(), 0);
     }
+    if (watch) latest_[static_cast<size_t>(seed)] = seed_latest;
   }
   if (ok) {
     for (int first : soft_equalities) unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from, edges_[static_cast<size_t>(first)].weight);
@@ -310,19 +314,133 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
   return false;
 }
 
+// The queues of run() over any number of words: bitsets in pass_ and next_pass_ with the range
+// of words that may hold a bit, and the queued bit of raise_state_ kept, so that a raise does
+// not read the two queue words.
+class ConstraintGraph::WordQueue {
+ public:
+  explicit WordQueue(ConstraintGraph& g)
+      : state_(g.raise_state_.data()), cur_(g.pass_.data()), next_(g.next_pass_.data()),
+        words_(static_cast<int>(g.pass_.size())), lo_(g.pass_lo_), hi_(g.pass_hi_), next_lo_(g.next_lo_),
+        next_hi_(g.next_hi_), w_(lo_) {}
+  bool passEmpty() const { return lo_ > hi_; }
+  int firstQueued() const { return lo_ * 64 + std::countr_zero(cur_[lo_]); }
+  // The next node of this pass in index order, taken off the queue; -1 at the pass's end.
+  int pop() {
+    for (; w_ <= hi_; ++w_) {
+      uint64_t& word = cur_[w_];
+      if (word == 0) continue;
+      const int u = w_ * 64 + std::countr_zero(word);
+      word &= word - 1;
+      state_[u] &= ~1;
+      return u;
+    }
+    return -1;
+  }
+  // st: the node's raise state as just stored.
+  bool queued(int, int st) const { return (st & 1) != 0; }
+  // Queues node to, raised from u (this pass when ahead of u, else the next).
+  void push(int to, int u, int st) {
+    state_[to] = st | 1;
+    const int tw = to >> 6;
+    const uint64_t bit = uint64_t{1} << (to & 63);
+    if (to > u) {
+      cur_[tw] |= bit;
+      if (tw > hi_) hi_ = tw;
+    } else {
+      next_[tw] |= bit;
+      if (tw < next_lo_) next_lo_ = tw;
+      if (tw > next_hi_) next_hi_ = tw;
+    }
+  }
+  void nextPass() {
+    std::swap(cur_, next_);
+    swapped_ = !swapped_;
+    lo_ = w_ = next_lo_;
+    hi_ = next_hi_;
+    next_lo_ = words_;
+    next_hi_ = -1;
+  }
+  // After a conflict: the nodes still queued leave the queues.
+  void leave(ConstraintGraph& g) {
+    for (int w = lo_; w <= hi_; ++w)
+      for (uint64_t b = cur_[w]; b != 0; b &= b - 1) state_[w * 64 + std::countr_zero(b)] &= ~1;
+    for (int w = next_lo_; w <= next_hi_; ++w)
+      for (uint64_t b = next_[w]; b != 0; b &= b - 1) state_[w * 64 + std::countr_zero(b)] &= ~1;
+    store(g);
+    g.clearQueues();
+  }
+  // After the last pass: both queues are empty.
+  void finish(ConstraintGraph& g) {
+    lo_ = words_;
+    hi_ = -1;
+    store(g);
+  }
+
+ private:
+  void store(ConstraintGraph& g) const {
+    if (swapped_) std::swap(g.pass_, g.next_pass_);  // pass_ is the current pass's queue
+    g.pass_lo_ = lo_;
+    g.pass_hi_ = hi_;
+    g.next_lo_ = next_lo_;
+    g.next_hi_ = next_hi_;
+  }
+  int* const state_;
+  uint64_t *cur_, *next_;  // the current pass's queue and the next one's
+  bool swapped_ = false;   // cur_ is next_pass_'s
+  const int words_;
+  int lo_, hi_, next_lo_, next_hi_;
+  int w_;  // the word the pass has reached
+};
+
+// The queues of a graph of at most 64 nodes (word 0 of pass_ and next_pass_) in two registers.
+// The queued bit of raise_state_ is not kept (the queue words say it): the callers clear
+// raise_state_ after every run of such a graph (solve() always, enable() whenever the graph is
+// copied whole).
+class ConstraintGraph::OneWordQueue {
+ public:
+  explicit OneWordQueue(const ConstraintGraph& g) : cur_(g.pass_[0]), next_(g.next_pass_[0]) {}
+  bool passEmpty() const { return cur_ == 0; }
+  int firstQueued() const { return std::countr_zero(cur_); }
+  int pop() {
+    if (cur_ == 0) return -1;
+    const int u = std::countr_zero(cur_);
+    cur_ &= cur_ - 1;
+    return u;
+  }
+  bool queued(int v, int) const { return (((cur_ | next_) >> v) & 1) != 0; }
+  void push(int to, int u, int) { (to > u ? cur_ : next_) |= uint64_t{1} << to; }
+  void nextPass() {
+    cur_ = next_;
+    next_ = 0;
+  }
+  void leave(ConstraintGraph& g) const { finish(g); }
+  void finish(ConstraintGraph& g) const {
+    g.pass_[0] = g.next_pass_[0] = 0;
+    g.pass_lo_ = g.next_lo_ = static_cast<int>(g.pass_.size());
+    g.pass_hi_ = g.next_hi_ = -1;
+  }
+
+ private:
+  uint64_t cur_, next_;
+};
+
 // Relaxation in passes over the nodes in index order (Yen 1970): nodes are created in document
 // order and most edges point forward, so a chain of behaviours settles in one pass where a FIFO
 // queue needs one pass per link. A node raised behind the current one waits for the next pass;
 // more than |V| passes, or a loop in the predecessor graph (Tarjan 1981), is a positive cycle.
 bool ConstraintGraph::run(bool record_undo, bool want_cycle) {
-  if (record_undo) return want_cycle ? runIn<true, true>() : runIn<true, false>();
-  return want_cycle ? runIn<false, true>() : runIn<false, false>();
+  // A graph of one queue word (the typical block) keeps its two queues in registers.
+  if (nodes_ <= 64 && !record_undo)
+    return want_cycle ? runIn<true>(OneWordQueue(*this)) : runIn<false>(OneWordQueue(*this));
+  if (record_undo) return want_cycle ? runIn<true, true>(WordQueue(*this)) : runIn<false, true>(WordQueue(*this));
+  return want_cycle ? runIn<true>(WordQueue(*this)) : runIn<false>(WordQueue(*this));
 }
 
-// The loop works on local copies of the arrays, queue bounds and work count, written back
-// before anything else reads them.
-template <bool kRecordUndo, bool kWantCycle>
-bool ConstraintGraph::runIn() {
+// The loop works on local copies of the arrays and work count, written back before anything
+// else reads them.
+template <bool kWantCycle, bool kRecordUndo, class Queue>
+bool ConstraintGraph::runIn(Queue q) {
   cycle_owners_.clear();
   const Edge* const edges = edges_.data();
   const Node* const nodes = nodes_v_.data();
@@ -330,95 +448,59 @@ bool ConstraintGraph::runIn() {
   int* const pred = pred_edge_.data();
   int* const state = raise_state_.data();
   const double* const latest = latest_.data();
-  const int n = nodes_, watched = watched_, words = static_cast<int>(pass_.size());
+  const int n = nodes_;
   const int short_walk = std::min(n, 64);
   uint64_t work = work_;
-  int lo = pass_lo_, hi = pass_hi_, next_lo = next_lo_, next_hi = next_hi_;
   auto stop = [&](int node) {
-    // The nodes still queued leave the queues.
-    for (int w = lo; w <= hi; ++w)
-      for (uint64_t b = pass_[static_cast<size_t>(w)]; b != 0; b &= b - 1) state[w * 64 + std::countr_zero(b)] &= ~1;
-    for (int w = next_lo; w <= next_hi; ++w)
-      for (uint64_t b = next_pass_[static_cast<size_t>(w)]; b != 0; b &= b - 1) state[w * 64 + std::countr_zero(b)] &= ~1;
     work_ = work;
-    pass_lo_ = lo;
-    pass_hi_ = hi;
-    next_lo_ = next_lo;
-    next_hi_ = next_hi;
+    q.leave(*this);
     if (node >= 0) extractCycle(node);
-    clearQueues();
     return false;
   };
-  for (int pass = 0; lo <= hi; ++pass) {
-    uint64_t* const cur = pass_.data();
-    uint64_t* const next = next_pass_.data();
-    if (pass > n) return stop(kWantCycle ? lo * 64 + std::countr_zero(cur[lo]) : -1);
-    // hi grows while the pass runs: a raised node ahead of the cursor joins this pass.
-    for (int w = lo; w <= hi; ++w) {
-      uint64_t& word = cur[w];
-      while (word != 0) {
-        const int u = w * 64 + std::countr_zero(word);
-        word &= word - 1;
-        state[u] &= ~1;
-        // Never kUnset: only a raised node, node 0 or a bounded node (at 0) is queued.
-        const double du = dist[u];
-        // Relaxes edge e out of u; false when the system is certainly infeasible.
-        auto relax = [&](int e) {
-          const int to = edges[e].to;
-          const double cand = du + edges[e].weight;
-          double& dt = dist[to];
-          if (cand <= dt + kEps) return true;
-          if constexpr (kRecordUndo) undo_.push_back({to, dt, pred[to]});
-          dt = cand;
-          pred[to] = e;
-          const int st = state[to] + 2;
-          state[to] = st;
-          const int c = st >> 1;
-          // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short
-          // (most conflicts are small cycles), later ones walk the whole graph. A long chain,
-          // whose nodes are raised twice as the pass settles, then costs O(1) per raise, not
-          // O(chain).
-          const bool suspicious = c >= 2 && (c & (c - 1)) == 0;
-          // The pin test needs no cycle: only when the caller does not want one named.
-          const bool pinned = !kWantCycle && (cand > latest[to] + kEps || to == watched);
-          if ((to == 0 && cand > kEps) || pinned ||
-              (suspicious && predecessorsLoop(to, c == 2 ? short_walk : n, work)))
-            return false;
-          if ((st & 1) != 0) return true;  // queued
-          state[to] = st | 1;
-          const int tw = to >> 6;
-          const uint64_t bit = uint64_t{1} << (to & 63);
-          if (to > u) {
-            cur[tw] |= bit;
-            if (tw > hi) hi = tw;
-          } else {
-            next[tw] |= bit;
-            if (tw < next_lo) next_lo = tw;
-            if (tw > next_hi) next_hi = tw;
-          }
-          return true;
-        };
-        for (int e = nodes[u].head; e >= 0; e = edges[e].next) {
-          ++work;
-          if (!relax(e)) return stop(kWantCycle ? edges[e].to : -1);
-        }
-        for (int e = nodes[u].soft_head; e >= 0; e = edges[e].next) {
-          ++work;
-          if (!relax(e)) return stop(kWantCycle ? edges[e].to : -1);
-        }
+  for (int pass = 0; !q.passEmpty(); ++pass) {
+    if (pass > n) return stop(kWantCycle ? q.firstQueued() : -1);
+    // A raised node ahead of the cursor joins this pass.
+    for (int u; (u = q.pop()) >= 0;) {
+      // Never kUnset: only a raised node, node 0 or a bounded node (at 0) is queued.
+      const double du = dist[u];
+      // Relaxes edge e out of u; false when the system is certainly infeasible.
+      auto relax = [&](int e) {
+        const int to = edges[e].to;
+        const double cand = du + edges[e].weight;
+        double& dt = dist[to];
+        if (cand <= dt + kEps) return true;
+        if constexpr (kRecordUndo) undo_.push_back({to, dt, pred[to]});
+        dt = cand;
+        pred[to] = e;
+        const int st = state[to] + 2;
+        state[to] = st;
+        const int c = st >> 1;
+        // Look for a loop at the 2nd, 4th, 8th... raise of a node: the 2nd look is short
+        // (most conflicts are small cycles), later ones walk the whole graph. A long chain,
+        // whose nodes are raised twice as the pass settles, then costs O(1) per raise, not
+        // O(chain).
+        const bool suspicious = c >= 2 && (c & (c - 1)) == 0;
+        // Node 0 cannot rise (latest[0] is 0). The pin test needs no cycle: only when the caller
+        // does not want one named.
+        const bool infeasible = kWantCycle ? to == 0 && cand > kEps : cand > latest[to] + kEps;
+        if (infeasible || (suspicious && predecessorsLoop(to, c == 2 ? short_walk : n, work)))
+          return false;
+        if (!q.queued(to, st)) q.push(to, u, st);
+        return true;
+      };
+      for (int e = nodes[u].head; e >= 0; e = edges[e].next) {
+        ++work;
+        if (!relax(e)) return stop(kWantCycle ? edges[e].to : -1);
+      }
+      for (int e = nodes[u].soft_head; e >= 0; e = edges[e].next) {
+        ++work;
+        if (!relax(e)) return stop(kWantCycle ? edges[e].to : -1);
       }
     }
-    std::swap(pass_, next_pass_);
-    lo = next_lo;
-    hi = next_hi;
-    next_lo = words;
-    next_hi = -1;
+    q.nextPass();
   }
   work_ = work;
-  pass_lo_ = words;
-  pass_hi_ = -1;
-  next_lo_ = next_lo;
-  next_hi_ = next_hi;
+  q.finish(*this);
   return true;
 }
 

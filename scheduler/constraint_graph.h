@@ -91,7 +91,7 @@ class ConstraintGraph {
   // mayFit(): a tier's run of ids tested in one call.
   void appendMayFit(int first, int end, std::vector<int>& out);
   // Per node, the latest time the hard edges allow (+infinity when nothing bounds it), as of
-  // the last solve().
+  // the last solve(); 0 for node 0, the block start, at any time.
   const std::vector<double>& latest() const { return latest_; }
 
   const std::vector<double>& times() const { return dist_; }
@@ -109,7 +109,7 @@ class ConstraintGraph {
   int add(bool bounded, int owner) {
     nodes_v_.push_back({-1, -1, -1, -1, owner, -1, 0.0});
     if (!bounded) unbounded_.push_back(nodes_);
-    latest_.push_back(std::numeric_limits<double>::infinity());
+    latest_.push_back(nodes_ == 0 ? 0.0 : std::numeric_limits<double>::infinity());
     if ((nodes_ & 63) == 0 && pass_.size() <= static_cast<size_t>(nodes_ >> 6)) {
       pass_.push_back(0);
       next_pass_.push_back(0);
@@ -148,9 +148,12 @@ class ConstraintGraph {
   int find(int node, double& offset);  // the root; offset = t[node] - t[root]
   void unite(int a, int b, double offset_s);  // t[a] == t[b] + offset_s
   bool run(bool record_undo, bool want_cycle);
-  // run() compiled per mode: the tests of the two flags leave the relaxation loop.
-  template <bool kRecordUndo, bool kWantCycle>
-  bool runIn();
+  // The node queues of run(): any number of words, or one word in registers.
+  class WordQueue;
+  class OneWordQueue;
+  // run() compiled per mode and queue: the tests of the two flags leave the relaxation loop.
+  template <bool kWantCycle, bool kRecordUndo = false, class Queue>
+  bool runIn(Queue q);
   // Whether walking at most max_steps + 1 predecessors from node comes back to it; each step
   // counts as work.
   bool predecessorsLoop(int node, int max_steps, uint64_t& work) const;
@@ -185,7 +188,6 @@ class ConstraintGraph {
 
   int nodes_ = 0;
   uint64_t work_ = 0;
-  int watched_ = -1;  // see enable()
   struct Edge {
     int from, to, owner;
     int next;     // in the source's out list or soft list
@@ -204,7 +206,7 @@ class ConstraintGraph {
   std::vector<Node> nodes_v_;
   std::vector<double> dist_;
   // Per node, the latest time the hard edges allow: raising a node past it makes the system
-  // infeasible at once, with no need to find the cycle.
+  // infeasible at once, with no need to find the cycle. Node 0's is 0 from its creation on.
   std::vector<double> latest_;
   std::vector<int> pred_edge_;
   // Per node, for run(): twice the raises so far, plus 1 while the node is queued (the bit

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "scheduler/block_scheduler.h"
@@ -320,6 +321,96 @@ TEST_CASE("constraintGraphReusedAfterResetSolvesAsAFreshOne") {
   CHECK(got.times == want.times);
   CHECK(got.cycle == want.cycle);
   CHECK(got.work == want.work);
+}
+
+TEST_CASE("constraintGraphOneWordQueuesMatchTheGeneralQueues") {
+  // A graph of up to 64 nodes keeps its queues in registers. Padded with unreached nodes past
+  // 64 (queue words in memory) and past 128 (an undo log instead of a copy), the same system
+  // must give the same answers, times and cycles, and the same work in every run that succeeds
+  // (a run that fails may stop elsewhere: its limits grow with the node count). Each solution
+  // must meet every constraint switched on.
+  struct Constraint {
+    int from, to;
+    double weight;
+  };
+  struct Outcome {
+    std::vector<bool> results;
+    std::vector<double> times;
+    std::vector<int> cycles;
+    std::vector<uint64_t> work;  // of each run that succeeds
+    int violated = 0;
+  };
+  auto play = [](uint32_t seed, int padding) {
+    std::mt19937 rng(seed);
+    auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<uint32_t>(n)); };
+    auto length = [&] { return 0.25 * pick(12); };  // exact sums: no cycle within kEps of 0
+    ConstraintGraph g;
+    std::vector<Constraint> on;
+    const int nodes = 8 + pick(56);
+    g.addNodes(nodes - 1, 0);
+    for (int k = 0, edges = nodes + pick(nodes); k < edges; ++k) {
+      const int a = pick(nodes), b = pick(nodes), lo = std::min(a, b), hi = std::max(a, b);
+      // Mostly forward, as a block's phases; some upper bounds back, as maximum durations.
+      on.push_back(pick(4) == 0 ? Constraint{hi, lo, -length() - 3.0} : Constraint{lo, hi, length()});
+      g.addEdge(on.back().from, on.back().to, on.back().weight, k);
+    }
+    std::vector<int> soft;
+    std::vector<Constraint> equalities;  // t[to] == t[from] + weight
+    for (int k = 0, count = pick(2 * nodes); k < count; ++k) {
+      equalities.push_back({pick(nodes), pick(nodes), length()});
+      soft.push_back(g.addSoftEquality(equalities.back().to, equalities.back().from, equalities.back().weight, k));
+    }
+    for (int k = 0; k < padding; ++k) g.addNode();
+    Outcome out;
+    uint64_t work = 0;
+    auto note = [&](bool result) {
+      out.results.push_back(result);
+      out.cycles.insert(out.cycles.end(), g.cycleOwners().begin(), g.cycleOwners().end());
+      out.work.push_back(result ? g.work() - work : 0);
+      work = g.work();
+      if (!result) return;
+      for (const Constraint& c : on) out.violated += g.times()[c.to] < g.times()[c.from] + c.weight - 1e-6;
+    };
+    note(g.solve());
+    if (!out.results.back()) return out;
+    for (size_t k = 0; k < soft.size();) {
+      const size_t end = std::min(soft.size(), k + 1 + static_cast<size_t>(pick(4)));
+      std::vector<int> set;
+      std::vector<Constraint> edges;
+      for (; k < end; ++k)
+        if (g.mayFit(soft[k])) {
+          set.push_back(soft[k]);
+          const Constraint& q = equalities[k];
+          edges.push_back(q);
+          edges.push_back({q.to, q.from, -q.weight});
+        }
+      const bool ok = g.enable(set, pick(2) == 0);
+      if (ok) on.insert(on.end(), edges.begin(), edges.end());
+      note(ok);
+    }
+    out.times.assign(g.times().begin(), g.times().begin() + nodes);
+    return out;
+  };
+  int enables = 0, failed = 0;
+  for (uint32_t seed = 1; seed <= 400; ++seed) {
+    CAPTURE(seed);
+    const Outcome want = play(seed, 0);
+    CHECK(want.violated == 0);
+    for (int padding : {80, 160}) {
+      CAPTURE(padding);
+      const Outcome got = play(seed, padding);
+      CHECK(got.results == want.results);
+      CHECK(got.times == want.times);
+      CHECK(got.cycles == want.cycles);
+      CHECK(got.work == want.work);
+      CHECK(got.violated == 0);
+    }
+    enables += static_cast<int>(want.results.size()) - 1;
+    failed += static_cast<int>(std::count(want.results.begin(), want.results.end(), false));
+  }
+  // The random graphs exercise both outcomes.
+  CHECK(enables > 1000);
+  CHECK(failed > 100);
 }
 
 TEST_CASE("unconstrainedGestureStartsAtBlockStartWithDefaultPhases") {
