@@ -190,9 +190,20 @@ void ConstraintGraph::unite(int a, int b, double offset_s) {
   double oa = 0.0, ob = 0.0;  // t[a] - t[root a], t[b] - t[root b]
   const int ra = find(a, oa), rb = find(b, ob);
   if (ra == rb) return;
-  // t[ra] = t[a] - oa = t[b] + offset - oa = t[rb] + ob + offset - oa.
-  nodes_v_[static_cast<size_t>(ra)].group = rb;
-  nodes_v_[static_cast<size_t>(ra)].group_off = ob + offset_s - oa;
+  // t[ra] = t[a] - oa = t[b] + offset - oa = t[rb] + ob + offset - oa. The root of lower rank
+  // goes below the other (union by rank), so that chains of unions stay shallow: a behaviour's
+  // phases joined to a speech's group would otherwise hang the speech below each in turn.
+  const double ra_off = ob + offset_s - oa;
+  Node& na = nodes_v_[static_cast<size_t>(ra)];
+  Node& nb = nodes_v_[static_cast<size_t>(rb)];
+  if (na.group < nb.group) {  // ra's rank is the higher
+    nb.group = ra;
+    nb.group_off = -ra_off;
+    return;
+  }
+  if (na.group == nb.group) --nb.group;  // rb's rank grows
+  na.group = rb;
+  na.group_off = ra_off;
 }
 
 bool ConstraintGraph::mayFit(int soft_edge) {

@@ -199,7 +199,7 @@ class ConstraintGraph {
     int soft_head;   // soft edges that are on
     int in_head;     // incoming hard edges
     int bound_owner;   // owner of t >= t[0] (addNode(owner))
-    int group;         // union-find parent (rigid groups), -1 at a root
+    int group;         // union-find parent (rigid groups); at a root, -1 - its rank
     double group_off;  // t[node] - t[group]
   };
   std::vector<Edge> edges_;
