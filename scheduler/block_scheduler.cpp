@@ -35,7 +35,7 @@ struct BehaviorState {
   bool dropped = false;
   uint32_t first_key = 0, key_count = 0, first_segment = 0;
   uint32_t first_binding = 0;  // into Scratch::bindings, one per Behavior::syncs entry
-  uint32_t tier_segments[kTierCount] = {};  // its segments per tier (declareSoft)
+  uint32_t tier_segments[kTierCount] = {};  // its segments per tier (layOutSoft)
   int first_node = 0;
 };
 
@@ -220,7 +220,7 @@ class BlockSolver {
   bool solveHard(ConstraintGraph& g, bool& speech_on);
   // The graph node of point v (the point's own node, or the one it was merged into).
   int nodeFor(int v) const { return x_.node[static_cast<size_t>(v)]; }
-  void declareSoft(ConstraintGraph& g);
+  void layOutSoft(ConstraintGraph& g, int (&next)[kTierCount]);
   void addSoft(ConstraintGraph& g, int first_tier);
   // Fills out's behaviours and sync times from the solution t; returns the latest time.
   double output(const std::vector<double>& t, BlockPlan& out) const;
@@ -287,7 +287,7 @@ class BlockSolver {
     return false;
   }
   bool required_dropped_ = false;
-  int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // declareSoft()
+  int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // layOutSoft()
   uint64_t work_ = 0;  // solver work of the failed attempts and local graphs so far
 
   const markup::Block& b_;
@@ -567,16 +567,24 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
     }
     for (int v = 0; v < g.nodeCount(); ++v) node[static_cast<size_t>(v)] = root(v);
   }
+  // Each segment's min and max edges, and its default as a soft equality in its tier's run.
+  int next_soft[kTierCount];
+  layOutSoft(g, next_soft);
   for (size_t i = 0; i < state_.size(); ++i) {
     const BehaviorState& st = state_[i];
-    if (st.dropped) continue;
+    if (st.dropped || st.key_count == 0) continue;
     const int owner = owners_.internal(static_cast<int>(i));
-    int from = st.first_node;
-    for (const Segment& s : segments(static_cast<int>(i))) {
+    // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
+    Segment* seg = x_.segments.data() + st.first_segment;
+    Segment* const end = seg + (st.key_count - 1);
+    for (int from = st.first_node; seg != end; ++seg, ++from) {
       const int a = nodeFor(from), b = nodeFor(from + 1);
-      g.addEdge(a, b, s.min_s, owner);
-      if (s.max_s < 1e8) g.addEdge(b, a, -s.max_s, owner);
-      ++from;
+      g.addEdge(a, b, seg->min_s, owner);
+      if (seg->max_s < 1e8) g.addEdge(b, a, -seg->max_s, owner);
+      int& id = next_soft[seg->tier];
+      seg->soft_edge = id;
+      g.setSoftEquality(id, b, a, seg->default_s, owner);
+      id += 2;
     }
   }
   for (size_t i = 0; i < state_.size(); ++i) {
@@ -610,7 +618,6 @@ bool BlockSolver::solveHard(ConstraintGraph& g, bool& speech_on) {
     if (merge && !can_merge) continue;
     g.reset();
     buildHard(g, merge);
-    declareSoft(g);
     // Speech defaults almost always fit (speech stretches, what is tied to it follows): solve
     // with them at once, and only when that fails without them, as the tiers would.
     std::vector<int>& speech = x_.soft;
@@ -659,34 +666,20 @@ void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
   }
 }
 
-// Declared so that each tier's soft equalities are one run of edge ids (every other id: an
-// equality is two edges), in behaviour and segment order: the runs are laid out from the
-// behaviours' segment counts per tier, then filled in one pass over the segments.
-void BlockSolver::declareSoft(ConstraintGraph& g) {
+// Each tier's soft equalities are one run of edge ids (every other id: an equality is two
+// edges), in behaviour and segment order: the runs are laid out from the behaviours' segment
+// counts per tier, then filled by buildHard() in its pass over the segments (next: each
+// tier's next id).
+void BlockSolver::layOutSoft(ConstraintGraph& g, int (&next)[kTierCount]) {
   int count[kTierCount] = {};
   for (const BehaviorState& st : state_)
     if (!st.dropped)
       for (int tier = 0; tier < kTierCount; ++tier) count[tier] += static_cast<int>(st.tier_segments[tier]);
-  int next[kTierCount];
   int edge = g.addSoftEqualities(count[kSpeechTier] + count[kMotionTier] + count[kHoldTier]);
   for (int tier = 0; tier < kTierCount; ++tier) {
     tier_first_edge_[tier] = next[tier] = edge;
     edge += 2 * count[tier];
     tier_end_edge_[tier] = edge;
-  }
-  for (size_t i = 0; i < state_.size(); ++i) {
-    const BehaviorState& st = state_[i];
-    if (st.dropped || st.key_count == 0) continue;
-    // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
-    Segment* seg = x_.segments.data() + st.first_segment;
-    Segment* const end = seg + (st.key_count - 1);
-    const int owner = owners_.internal(static_cast<int>(i));
-    for (int from = st.first_node; seg != end; ++seg, ++from) {
-      int& id = next[seg->tier];
-      seg->soft_edge = id;
-      g.setSoftEquality(id, nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
-      id += 2;
-    }
   }
 }
 
