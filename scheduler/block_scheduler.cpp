@@ -93,6 +93,7 @@ struct Scratch {
   std::vector<Segment> segments;
   std::vector<ResolvedBinding> bindings;
   std::vector<int> node;  // per point (graph node): the node that stands for it (buildHard)
+  std::vector<int> merged;  // buildHard: the points merged into another
   std::vector<uint8_t> constraint_dropped;
   std::vector<std::pair<std::string_view, int>> index;
   std::vector<size_t> order;
@@ -542,6 +543,8 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
   };
   if (merge) {
     // Union-find over the points, the block start (node 0) always a root.
+    std::vector<int>& merged = x_.merged;
+    merged.clear();
     auto root = [&](int v) {
       while (node[static_cast<size_t>(v)] != v) {
         node[static_cast<size_t>(v)] = node[static_cast<size_t>(node[static_cast<size_t>(v)])];
@@ -559,13 +562,13 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
         if (!mergeable(r, offset)) continue;
         const int a = root(state_[i].first_node + r.own_key), b = root(target);
         if (a == b) continue;
-        if (a == 0)
-          node[static_cast<size_t>(b)] = a;
-        else
-          node[static_cast<size_t>(a)] = b;
+        const int child = a == 0 ? b : a;
+        node[static_cast<size_t>(child)] = a == 0 ? a : b;
+        merged.push_back(child);
       }
     }
-    for (int v = 0; v < g.nodeCount(); ++v) node[static_cast<size_t>(v)] = root(v);
+    // Only a point given a parent above can be below a root: each now points at its root.
+    for (int v : merged) node[static_cast<size_t>(v)] = root(v);
   }
   // Each segment's min and max edges, and its default as a soft equality in its tier's run.
   int next_soft[kTierCount];
