@@ -162,6 +162,17 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   return count;
 }
 
+// Where "stroke" is among a head's default points (only a head has iterations): found once.
+size_t headStroke() {
+  static const size_t stroke = [] {
+    const auto points = markup::defaultSyncPoints(BehaviorType::Head);
+    size_t p = 0;
+    while (p < points.size() && !sameName(points[p], "stroke")) ++p;
+    return p;
+  }();
+  return stroke;
+}
+
 // The segment of phase p of a lexicon entry (the last phase stands for any further ones).
 Segment phaseSegment(const LexiconEntry& lex, size_t p) {
   const PhaseSpec& ph = lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))];
@@ -266,6 +277,7 @@ class BlockSolver {
     return -1;
   }
   int keyIndex(int beh, const markup::SyncRef& ref) const {
+    if (ref.iteration <= 0) return keyIndex(beh, std::string_view(ref.sync));  // as sameKey() would
     auto k = keys(beh);
     for (size_t i = 0; i < k.size(); ++i)
       if (sameKey(k[i], ref)) return static_cast<int>(i);
@@ -377,10 +389,7 @@ void BlockSolver::prepare() {
     auto points = markup::defaultSyncPoints(beh.type);
     const int reps = beh.type == BehaviorType::Head ? headRepetition(beh) : 1;
     // Head iterations follow the stroke, among the keys and among the segments.
-    size_t stroke = points.size();
-    if (reps > 1)
-      for (size_t p = 0; p < points.size(); ++p)
-        if (sameName(points[p], "stroke")) stroke = p;
+    const size_t stroke = reps > 1 ? headStroke() : points.size();
     x_.keys.insert(x_.keys.end(), points.begin(), points.begin() + std::min(stroke + 1, points.size()));
     for (int r = 1; r < reps && stroke < points.size(); ++r) x_.keys.push_back(iterationKey(r));
     if (stroke < points.size()) x_.keys.insert(x_.keys.end(), points.begin() + stroke + 1, points.end());
