@@ -51,9 +51,9 @@ class ConstraintGraph {
   // The same, declared soft: off until enable(). Returns its id (the first edge index).
   int addSoftEquality(int a, int b, double offset_s, int owner) { return addPair(a, b, offset_s, owner, true); }
   // Room for count soft equalities at once, ids first, first + 2, ... (returned: first), each
-  // to be declared by setSoftEquality() before the graph is solved: a caller that declares
-  // them out of id order (the block scheduler, tier by tier in one pass) gets the ids that
-  // addSoftEquality() calls in id order would have given.
+  // to be declared by setSoftEquality() before the graph is used (the room is left unset): a
+  // caller that declares them out of id order (the block scheduler, tier by tier in one pass)
+  // gets the ids that addSoftEquality() calls in id order would have given.
   int addSoftEqualities(int count) {
     const int first = static_cast<int>(edges_.size());
     edges_.resize(edges_.size() + 2 * static_cast<size_t>(count));
@@ -63,8 +63,8 @@ class ConstraintGraph {
   // owner) would.
   void setSoftEquality(int id, int a, int b, double offset_s, int owner) {
     Edge* const e = &edges_[static_cast<size_t>(id)];
-    e[0] = {b, a, owner, -1, -1, offset_s};
-    e[1] = {a, b, owner, -1, -1, -offset_s};
+    e[0] = {b, a, owner, offset_s};
+    e[1] = {a, b, owner, -offset_s};
   }
   int edgeCount() const { return static_cast<int>(edges_.size()); }
 
@@ -129,7 +129,7 @@ class ConstraintGraph {
   // scanned.
   [[gnu::always_inline]] int add(int from, int to, double weight_s, int owner, bool soft) {
     const int e = static_cast<int>(edges_.size());
-    edges_.push_back({from, to, owner, -1, -1, weight_s});
+    edges_.push_back({from, to, owner, weight_s});
     if (!soft) {
       Node& source = nodes_v_[static_cast<size_t>(from)];
       (source.tail < 0 ? source.head : edges_[static_cast<size_t>(source.tail)].next) = e;
@@ -189,6 +189,11 @@ class ConstraintGraph {
   int nodes_ = 0;
   uint64_t work_ = 0;
   struct Edge {
+    // Left unset: the room addSoftEqualities() makes is filled by setSoftEquality(), and
+    // zeroing it first cost as much as filling it.
+    Edge() {}
+    Edge(int from_node, int to_node, int owner_id, double weight_s)
+        : from(from_node), to(to_node), owner(owner_id), next(-1), next_in(-1), weight(weight_s) {}
     int from, to, owner;
     int next;     // in the source's out list or soft list
     int next_in;  // in the target's incoming list (hard edges)
