@@ -759,7 +759,10 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   for (int tier = first_tier; tier < kTierCount; ++tier) {
     soft.clear();
     g.appendMayFit(tier_first_edge_[tier], tier_end_edge_[tier], soft);
-    if (soft.empty() || g.enable(soft)) continue;
+    // The last tier, kept whole, asks mayFit() nothing more: its groups are not recorded. Not
+    // kept, it joined no group either, and the retries below record theirs.
+    const auto groups = tier == kTierCount - 1 ? ConstraintGraph::Groups::kSkip : ConstraintGraph::Groups::kRecord;
+    if (soft.empty() || g.enable(soft, false, groups)) continue;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped || g.work() > kSoftWorkBudget) continue;
       soft.clear();

@@ -255,7 +255,7 @@ bool ConstraintGraph::solveWith(std::span<const int> soft_equalities) {
   return true;
 }
 
-bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cycle) {
+bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cycle, Groups groups) {
   dist_.resize(static_cast<size_t>(nodes_), 0.0);
   pred_edge_.resize(static_cast<size_t>(nodes_), -1);
   raise_state_.resize(static_cast<size_t>(nodes_));
@@ -308,7 +308,10 @@ bool ConstraintGraph::enable(std::span<const int> soft_equalities, bool want_cyc
     if (watch) latest_[static_cast<size_t>(seed)] = seed_latest;
   }
   if (ok) {
-    for (int first : soft_equalities) unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from, edges_[static_cast<size_t>(first)].weight);
+    if (groups == Groups::kRecord)
+      for (int first : soft_equalities)
+        unite(edges_[static_cast<size_t>(first)].to, edges_[static_cast<size_t>(first)].from,
+              edges_[static_cast<size_t>(first)].weight);
     return true;
   }
   clearQueues();

@@ -80,7 +80,10 @@ class ConstraintGraph {
   // re-solves from the previous solution (valid because added constraints only raise the least
   // solution). On a positive cycle they are switched off again, the previous solution is
   // restored, and false is returned; cycleOwners() is filled only when want_cycle is set.
-  bool enable(std::span<const int> soft_equalities, bool want_cycle = false);
+  // Accepted equalities join the rigid groups that mayFit() tests, unless groups is kSkip (for
+  // the last equalities a caller tries: a later mayFit() would then only say true more often).
+  enum class Groups { kRecord, kSkip };
+  bool enable(std::span<const int> soft_equalities, bool want_cycle = false, Groups groups = Groups::kRecord);
   // False when switching the soft equality on is certain to fail: its two points are already
   // tied by equalities at another distance, or one of its two edges alone would raise a point
   // past the latest time the hard edges allow it (latest(), computed by solve()). True says

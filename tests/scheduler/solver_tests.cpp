@@ -181,6 +181,27 @@ TEST_CASE("constraintGraphRulesOutSoftEqualitiesAgainstRigidGroups") {
   CHECK(g.times()[r] == doctest::Approx(1.5));
 }
 
+TEST_CASE("constraintGraphEnableWithoutGroupsLeavesTheRigidGroupsAsTheyWere") {
+  // r == p + 0.5 switched on with Groups::kSkip: the solution is the same, but r and p stay in
+  // groups of their own, so mayFit() no longer rules out r == q + 1 (true says nothing) while
+  // enable() still refuses it.
+  for (auto groups : {ConstraintGraph::Groups::kRecord, ConstraintGraph::Groups::kSkip}) {
+    ConstraintGraph g;
+    const int p = g.addNode(0), q = g.addNode(0), r = g.addNode(0);
+    g.addEquality(p, q, 1.0, 0);
+    const int chained = g.addSoftEquality(r, p, 0.5, 1);
+    const int against = g.addSoftEquality(r, q, 1.0, 2);
+    REQUIRE(g.solve());
+    const int on[1] = {chained};
+    REQUIRE(g.enable(on, false, groups));
+    CHECK(g.times()[r] == doctest::Approx(1.5));
+    CHECK(g.mayFit(against) == (groups == ConstraintGraph::Groups::kSkip));
+    const int off[1] = {against};
+    CHECK_FALSE(g.enable(off));
+    CHECK(g.times()[r] == doctest::Approx(1.5));
+  }
+}
+
 TEST_CASE("constraintGraphRigidGroupOffsetsHoldThroughDeepUnions") {
   // Equalities tie a chain of points one root under another, so the first point ends up three
   // links below its group's root. Its offset must still be taken to the root: a default that
