@@ -225,7 +225,9 @@ class BlockSolver {
   bool cascade();
   // merge: points bound to each other with no offset share one node (see buildHard); not
   // for a block whose bare times are relative to a free origin (shiftsToOrigin).
-  void buildHard(ConstraintGraph& g, bool merge);
+  // speech_bounds: with the speech segments' min and max edges; without, those of the segments
+  // whose default implies them (BlockContext::omit_implied_speech_bounds) are left out.
+  void buildHard(ConstraintGraph& g, bool merge, bool speech_bounds);
   // Builds the graph and solves it with the hard edges (and the speech defaults when they
   // fit: *speech_on). False when the hard edges cannot all be met; the graph is then the
   // unmerged one, whose cycle names the edges' owners.
@@ -522,7 +524,7 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
 // solve that fails is done again on the unmerged graph (solveHard). Not for documents whose
 // bare times are relative to a free origin (shiftsToOrigin): the origin is not bounded by the
 // block start, so merging a point into it would change the system.
-void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
+void BlockSolver::buildHard(ConstraintGraph& g, bool merge, bool speech_bounds) {
   origin_ = 0;
   if (shiftsToOrigin()) origin_ = g.addNode(ConstraintGraph::kNoOwner);
   // Every kept behaviour's points at once, then each run given its owner.
@@ -591,8 +593,13 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
     Segment* const end = seg + (st.key_count - 1);
     for (int from = st.first_node; seg != end; ++seg, ++from) {
       const int a = nodeFor(from), b = nodeFor(from + 1);
-      g.addEdge(a, b, seg->min_s, owner);
-      if (seg->max_s < 1e8) g.addEdge(b, a, -seg->max_s, owner);
+      // A default of 0 gives the bounds' own times; one of at least 1 us lies further inside
+      // them than the relaxation's tolerance, so they never decide a time. A default between
+      // keeps them.
+      if (speech_bounds || seg->tier != kSpeechTier || (seg->default_s != 0.0 && seg->default_s < 1e-6)) {
+        g.addEdge(a, b, seg->min_s, owner);
+        if (seg->max_s < 1e8) g.addEdge(b, a, -seg->max_s, owner);
+      }
       int& id = next_soft[seg->tier];
       seg->soft_edge = id;
       g.setSoftEquality(id, b, a, seg->default_s, owner);
@@ -628,16 +635,31 @@ bool BlockSolver::solveHard(ConstraintGraph& g, bool& speech_on) {
   const bool can_merge = ctx_.merge_bound_points && !shiftsToOrigin();
   for (bool merge : {true, false}) {
     if (merge && !can_merge) continue;
-    g.reset();
-    buildHard(g, merge);
     // Speech defaults almost always fit (speech stretches, what is tied to it follows): solve
-    // with them at once, and only when that fails without them, as the tiers would.
-    std::vector<int>& speech = x_.soft;
-    speech.clear();
-    if (!ctx_.one_default_at_a_time)
+    // with them at once, and only when that fails without them, as the tiers would. With its
+    // defaults on, a speech's bounds say nothing more (every default lies within them, and a
+    // default once on stays on): the graph is built without them, and again with them when
+    // the defaults do not fit.
+    const bool try_speech = !ctx_.one_default_at_a_time;
+    const bool bounds = !try_speech || !ctx_.omit_implied_speech_bounds;
+    g.reset();
+    buildHard(g, merge, bounds);
+    speech_on = false;
+    if (try_speech) {
+      std::vector<int>& speech = x_.soft;
+      speech.clear();
       for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
-    speech_on = !speech.empty() && g.solveWith(speech);
-    if (speech_on || g.solve()) return true;
+      if (!speech.empty()) {
+        speech_on = g.solveWith(speech);
+        if (speech_on) return true;
+        if (!bounds) {
+          work_ += g.work();
+          g.reset();
+          buildHard(g, merge, true);
+        }
+      }
+    }
+    if (g.solve()) return true;
     work_ += g.work();
   }
   return false;

@@ -37,6 +37,12 @@ struct BlockContext {
   // system with fewer edges). Off: each point its own node, as the markup names them; tests
   // check that both give the same plans.
   bool merge_bound_points = true;
+  // While the speech defaults are tried with the hard constraints, the speech phases' minimum
+  // and maximum lengths stay out of the graph: every default lies within them, so the system
+  // and the times are the same (a phase shorter than 1 us keeps them: there the tolerance of
+  // the relaxation could tell). Off: they are always in; tests check that both give the same
+  // plans.
+  bool omit_implied_speech_bounds = true;
 };
 
 // Fills out (behaviours, syncs, planned_end_s relative to the block start in planned_end_s).

@@ -159,7 +159,7 @@ bool samePlan(const Result& a, const Result& b) {
 }
 
 Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a_time, bool merge = true,
-                markup::Diagnostics* diagnostics = nullptr) {
+                markup::Diagnostics* diagnostics = nullptr, bool omit_speech_bounds = true) {
   static scheduler::TextSpeechModel speech;
   static scheduler::Scene scene = scheduler::defaultScene();
   scheduler::BlockContext ctx;
@@ -168,6 +168,7 @@ Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a
   ctx.file = "random.bml";
   ctx.one_default_at_a_time = one_at_a_time;
   ctx.merge_bound_points = merge;
+  ctx.omit_implied_speech_bounds = omit_speech_bounds;
   Result r;
   markup::Diagnostics ignored;
   r.ok = scheduler::scheduleBlock(block, ctx, r.plan, diagnostics ? *diagnostics : ignored);
@@ -260,6 +261,54 @@ TEST_CASE("mergedBoundPointsScheduleAsOneNodePerPoint") {
 
 TEST_CASE("mergedBoundPointsScheduleAsOneNodePerPointInTheTestDocuments") {
   CHECK(forEachTestBlock(checkMergeChangesNothing) > 100);
+}
+
+// Speech bounds left out while the speech defaults are on (BlockContext::
+// omit_implied_speech_bounds) give the same plans to the last bit and the same reports.
+void checkSpeechBoundsChangeNothing(const std::shared_ptr<const markup::Block>& block) {
+  markup::Diagnostics without_diags, with_diags;
+  const Result without = schedule(block, false, true, &without_diags, true);
+  const Result with = schedule(block, false, true, &with_diags, false);
+  REQUIRE(without.ok == with.ok);
+  REQUIRE(without.plan.behaviors.size() == with.plan.behaviors.size());
+  REQUIRE(without.plan.syncs.size() == with.plan.syncs.size());
+  for (size_t k = 0; k < with.plan.syncs.size(); ++k) {
+    CHECK(without.plan.syncs[k].key == with.plan.syncs[k].key);
+    CHECK(without.plan.syncs[k].time_s == with.plan.syncs[k].time_s);
+  }
+  CHECK(lines(without_diags) == lines(with_diags));
+}
+
+TEST_CASE("speechBoundsLeftOutUnderItsDefaultsChangeNoTime") {
+  // The random blocks, their speech given explicit marker times some of the time (phases of
+  // 0, a fraction of the relaxation's tolerance, and up) and its start or end pinned.
+  Pick p{std::mt19937(121226)};
+  static const double gaps[] = {0.0, 1e-10, 5e-9, 3e-7, 2e-6, 0.2, 0.5};
+  int timed = 0;
+  for (int n = 0; n < 4000; ++n) {
+    markup::Block b = randomBlock(p);
+    markup::Behavior& speech = b.behaviors[0];
+    if (p.chance(50)) {
+      double t = 0.1 * p.below(10);
+      for (auto& m : speech.markers) {
+        t += gaps[p.below(7)];
+        m.time_s = t;
+        ++timed;
+      }
+    }
+    if (p.chance(30)) {
+      markup::SyncRef at;
+      at.offset_s = 0.5 * p.below(10);
+      speech.syncs.push_back({p.chance(50) ? "end" : "start", at, {}});
+    }
+    INFO("block " << n << " of the random sequence");
+    checkSpeechBoundsChangeNothing(std::make_shared<const markup::Block>(std::move(b)));
+  }
+  CHECK(timed > 1000);
+}
+
+TEST_CASE("speechBoundsLeftOutUnderItsDefaultsChangeNoTimeInTheTestDocuments") {
+  CHECK(forEachTestBlock(checkSpeechBoundsChangeNothing) > 100);
 }
 
 }  // TEST_SUITE
