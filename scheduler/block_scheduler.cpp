@@ -35,7 +35,7 @@ struct BehaviorState {
   bool dropped = false;
   uint32_t first_key = 0, key_count = 0, first_segment = 0;
   uint32_t first_binding = 0;  // into Scratch::bindings, one per Behavior::syncs entry
-  uint32_t tier_segments[kTierCount] = {};  // its segments per tier (declareSoft)
+  uint32_t tier_segments[kTierCount] = {};  // its segments per tier (layOutSoft)
   int first_node = 0;
 };
 
@@ -93,6 +93,7 @@ struct Scratch {
   std::vector<Segment> segments;
   std::vector<ResolvedBinding> bindings;
   std::vector<int> node;  // per point (graph node): the node that stands for it (buildHard)
+  std::vector<int> merged;  // buildHard: the points merged into another
   std::vector<uint8_t> constraint_dropped;
   std::vector<std::pair<std::string_view, int>> index;
   std::vector<size_t> order;
@@ -161,6 +162,17 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   return count;
 }
 
+// Where "stroke" is among a head's default points (only a head has iterations): found once.
+size_t headStroke() {
+  static const size_t stroke = [] {
+    const auto points = markup::defaultSyncPoints(BehaviorType::Head);
+    size_t p = 0;
+    while (p < points.size() && !sameName(points[p], "stroke")) ++p;
+    return p;
+  }();
+  return stroke;
+}
+
 // The segment of phase p of a lexicon entry (the last phase stands for any further ones).
 Segment phaseSegment(const LexiconEntry& lex, size_t p) {
   const PhaseSpec& ph = lex.phases[std::min(p, static_cast<size_t>(lex.phase_count - 1))];
@@ -213,14 +225,16 @@ class BlockSolver {
   bool cascade();
   // merge: points bound to each other with no offset share one node (see buildHard); not
   // for a block whose bare times are relative to a free origin (shiftsToOrigin).
-  void buildHard(ConstraintGraph& g, bool merge);
+  // speech_bounds: with the speech segments' min and max edges; without, those of the segments
+  // whose default implies them (BlockContext::omit_implied_speech_bounds) are left out.
+  void buildHard(ConstraintGraph& g, bool merge, bool speech_bounds);
   // Builds the graph and solves it with the hard edges (and the speech defaults when they
   // fit: *speech_on). False when the hard edges cannot all be met; the graph is then the
   // unmerged one, whose cycle names the edges' owners.
   bool solveHard(ConstraintGraph& g, bool& speech_on);
   // The graph node of point v (the point's own node, or the one it was merged into).
   int nodeFor(int v) const { return x_.node[static_cast<size_t>(v)]; }
-  void declareSoft(ConstraintGraph& g);
+  void layOutSoft(ConstraintGraph& g, int (&next)[kTierCount]);
   void addSoft(ConstraintGraph& g, int first_tier);
   // Fills out's behaviours and sync times from the solution t; returns the latest time.
   double output(const std::vector<double>& t, BlockPlan& out) const;
@@ -265,6 +279,7 @@ class BlockSolver {
     return -1;
   }
   int keyIndex(int beh, const markup::SyncRef& ref) const {
+    if (ref.iteration <= 0) return keyIndex(beh, std::string_view(ref.sync));  // as sameKey() would
     auto k = keys(beh);
     for (size_t i = 0; i < k.size(); ++i)
       if (sameKey(k[i], ref)) return static_cast<int>(i);
@@ -287,7 +302,7 @@ class BlockSolver {
     return false;
   }
   bool required_dropped_ = false;
-  int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // declareSoft()
+  int tier_first_edge_[kTierCount] = {}, tier_end_edge_[kTierCount] = {};  // layOutSoft()
   uint64_t work_ = 0;  // solver work of the failed attempts and local graphs so far
 
   const markup::Block& b_;
@@ -376,10 +391,7 @@ void BlockSolver::prepare() {
     auto points = markup::defaultSyncPoints(beh.type);
     const int reps = beh.type == BehaviorType::Head ? headRepetition(beh) : 1;
     // Head iterations follow the stroke, among the keys and among the segments.
-    size_t stroke = points.size();
-    if (reps > 1)
-      for (size_t p = 0; p < points.size(); ++p)
-        if (sameName(points[p], "stroke")) stroke = p;
+    const size_t stroke = reps > 1 ? headStroke() : points.size();
     x_.keys.insert(x_.keys.end(), points.begin(), points.begin() + std::min(stroke + 1, points.size()));
     for (int r = 1; r < reps && stroke < points.size(); ++r) x_.keys.push_back(iterationKey(r));
     if (stroke < points.size()) x_.keys.insert(x_.keys.end(), points.begin() + stroke + 1, points.end());
@@ -512,7 +524,7 @@ int BlockSolver::nodeOf(const markup::SyncRef& ref, double& offset) const {
 // solve that fails is done again on the unmerged graph (solveHard). Not for documents whose
 // bare times are relative to a free origin (shiftsToOrigin): the origin is not bounded by the
 // block start, so merging a point into it would change the system.
-void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
+void BlockSolver::buildHard(ConstraintGraph& g, bool merge, bool speech_bounds) {
   origin_ = 0;
   if (shiftsToOrigin()) origin_ = g.addNode(ConstraintGraph::kNoOwner);
   // Every kept behaviour's points at once, then each run given its owner.
@@ -542,6 +554,8 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
   };
   if (merge) {
     // Union-find over the points, the block start (node 0) always a root.
+    std::vector<int>& merged = x_.merged;
+    merged.clear();
     auto root = [&](int v) {
       while (node[static_cast<size_t>(v)] != v) {
         node[static_cast<size_t>(v)] = node[static_cast<size_t>(node[static_cast<size_t>(v)])];
@@ -559,24 +573,37 @@ void BlockSolver::buildHard(ConstraintGraph& g, bool merge) {
         if (!mergeable(r, offset)) continue;
         const int a = root(state_[i].first_node + r.own_key), b = root(target);
         if (a == b) continue;
-        if (a == 0)
-          node[static_cast<size_t>(b)] = a;
-        else
-          node[static_cast<size_t>(a)] = b;
+        const int child = a == 0 ? b : a;
+        node[static_cast<size_t>(child)] = a == 0 ? a : b;
+        merged.push_back(child);
       }
     }
-    for (int v = 0; v < g.nodeCount(); ++v) node[static_cast<size_t>(v)] = root(v);
+    // Only a point given a parent above can be below a root: each now points at its root.
+    for (int v : merged) node[static_cast<size_t>(v)] = root(v);
   }
+  // Each segment's min and max edges, and its default as a soft equality in its tier's run.
+  int next_soft[kTierCount];
+  layOutSoft(g, next_soft);
   for (size_t i = 0; i < state_.size(); ++i) {
     const BehaviorState& st = state_[i];
-    if (st.dropped) continue;
+    if (st.dropped || st.key_count == 0) continue;
     const int owner = owners_.internal(static_cast<int>(i));
-    int from = st.first_node;
-    for (const Segment& s : segments(static_cast<int>(i))) {
+    // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
+    Segment* seg = x_.segments.data() + st.first_segment;
+    Segment* const end = seg + (st.key_count - 1);
+    for (int from = st.first_node; seg != end; ++seg, ++from) {
       const int a = nodeFor(from), b = nodeFor(from + 1);
-      g.addEdge(a, b, s.min_s, owner);
-      if (s.max_s < 1e8) g.addEdge(b, a, -s.max_s, owner);
-      ++from;
+      // A default of 0 gives the bounds' own times; one of at least 1 us lies further inside
+      // them than the relaxation's tolerance, so they never decide a time. A default between
+      // keeps them.
+      if (speech_bounds || seg->tier != kSpeechTier || (seg->default_s != 0.0 && seg->default_s < 1e-6)) {
+        g.addEdge(a, b, seg->min_s, owner);
+        if (seg->max_s < 1e8) g.addEdge(b, a, -seg->max_s, owner);
+      }
+      int& id = next_soft[seg->tier];
+      seg->soft_edge = id;
+      g.setSoftEquality(id, b, a, seg->default_s, owner);
+      id += 2;
     }
   }
   for (size_t i = 0; i < state_.size(); ++i) {
@@ -608,17 +635,31 @@ bool BlockSolver::solveHard(ConstraintGraph& g, bool& speech_on) {
   const bool can_merge = ctx_.merge_bound_points && !shiftsToOrigin();
   for (bool merge : {true, false}) {
     if (merge && !can_merge) continue;
-    g.reset();
-    buildHard(g, merge);
-    declareSoft(g);
     // Speech defaults almost always fit (speech stretches, what is tied to it follows): solve
-    // with them at once, and only when that fails without them, as the tiers would.
-    std::vector<int>& speech = x_.soft;
-    speech.clear();
-    if (!ctx_.one_default_at_a_time)
+    // with them at once, and only when that fails without them, as the tiers would. With its
+    // defaults on, a speech's bounds say nothing more (every default lies within them, and a
+    // default once on stays on): the graph is built without them, and again with them when
+    // the defaults do not fit.
+    const bool try_speech = !ctx_.one_default_at_a_time;
+    const bool bounds = !try_speech || !ctx_.omit_implied_speech_bounds;
+    g.reset();
+    buildHard(g, merge, bounds);
+    speech_on = false;
+    if (try_speech) {
+      std::vector<int>& speech = x_.soft;
+      speech.clear();
       for (int e = tier_first_edge_[kSpeechTier]; e < tier_end_edge_[kSpeechTier]; e += 2) speech.push_back(e);
-    speech_on = !speech.empty() && g.solveWith(speech);
-    if (speech_on || g.solve()) return true;
+      if (!speech.empty()) {
+        speech_on = g.solveWith(speech);
+        if (speech_on) return true;
+        if (!bounds) {
+          work_ += g.work();
+          g.reset();
+          buildHard(g, merge, true);
+        }
+      }
+    }
+    if (g.solve()) return true;
     work_ += g.work();
   }
   return false;
@@ -659,34 +700,20 @@ void BlockSolver::addConstraint(ConstraintGraph& g, size_t c, Resolve resolve) {
   }
 }
 
-// Declared so that each tier's soft equalities are one run of edge ids (every other id: an
-// equality is two edges), in behaviour and segment order: the runs are laid out from the
-// behaviours' segment counts per tier, then filled in one pass over the segments.
-void BlockSolver::declareSoft(ConstraintGraph& g) {
+// Each tier's soft equalities are one run of edge ids (every other id: an equality is two
+// edges), in behaviour and segment order: the runs are laid out from the behaviours' segment
+// counts per tier, then filled by buildHard() in its pass over the segments (next: each
+// tier's next id).
+void BlockSolver::layOutSoft(ConstraintGraph& g, int (&next)[kTierCount]) {
   int count[kTierCount] = {};
   for (const BehaviorState& st : state_)
     if (!st.dropped)
       for (int tier = 0; tier < kTierCount; ++tier) count[tier] += static_cast<int>(st.tier_segments[tier]);
-  int next[kTierCount];
   int edge = g.addSoftEqualities(count[kSpeechTier] + count[kMotionTier] + count[kHoldTier]);
   for (int tier = 0; tier < kTierCount; ++tier) {
     tier_first_edge_[tier] = next[tier] = edge;
     edge += 2 * count[tier];
     tier_end_edge_[tier] = edge;
-  }
-  for (size_t i = 0; i < state_.size(); ++i) {
-    const BehaviorState& st = state_[i];
-    if (st.dropped || st.key_count == 0) continue;
-    // Locals: the graph's stores might otherwise change them, as far as the compiler knows.
-    Segment* seg = x_.segments.data() + st.first_segment;
-    Segment* const end = seg + (st.key_count - 1);
-    const int owner = owners_.internal(static_cast<int>(i));
-    for (int from = st.first_node; seg != end; ++seg, ++from) {
-      int& id = next[seg->tier];
-      seg->soft_edge = id;
-      g.setSoftEquality(id, nodeFor(from + 1), nodeFor(from), seg->default_s, owner);
-      id += 2;
-    }
   }
 }
 
@@ -754,7 +781,10 @@ void BlockSolver::addSoft(ConstraintGraph& g, int first_tier) {
   for (int tier = first_tier; tier < kTierCount; ++tier) {
     soft.clear();
     g.appendMayFit(tier_first_edge_[tier], tier_end_edge_[tier], soft);
-    if (soft.empty() || g.enable(soft)) continue;
+    // The last tier, kept whole, asks mayFit() nothing more: its groups are not recorded. Not
+    // kept, it joined no group either, and the retries below record theirs.
+    const auto groups = tier == kTierCount - 1 ? ConstraintGraph::Groups::kSkip : ConstraintGraph::Groups::kRecord;
+    if (soft.empty() || g.enable(soft, false, groups)) continue;
     for (size_t i = 0; i < state_.size(); ++i) {
       if (state_[i].dropped || g.work() > kSoftWorkBudget) continue;
       soft.clear();

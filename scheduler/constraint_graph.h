@@ -51,9 +51,9 @@ class ConstraintGraph {
   // The same, declared soft: off until enable(). Returns its id (the first edge index).
   int addSoftEquality(int a, int b, double offset_s, int owner) { return addPair(a, b, offset_s, owner, true); }
   // Room for count soft equalities at once, ids first, first + 2, ... (returned: first), each
-  // to be declared by setSoftEquality() before the graph is solved: a caller that declares
-  // them out of id order (the block scheduler, tier by tier in one pass) gets the ids that
-  // addSoftEquality() calls in id order would have given.
+  // to be declared by setSoftEquality() before the graph is used (the room is left unset): a
+  // caller that declares them out of id order (the block scheduler, tier by tier in one pass)
+  // gets the ids that addSoftEquality() calls in id order would have given.
   int addSoftEqualities(int count) {
     const int first = static_cast<int>(edges_.size());
     edges_.resize(edges_.size() + 2 * static_cast<size_t>(count));
@@ -63,8 +63,8 @@ class ConstraintGraph {
   // owner) would.
   void setSoftEquality(int id, int a, int b, double offset_s, int owner) {
     Edge* const e = &edges_[static_cast<size_t>(id)];
-    e[0] = {b, a, owner, -1, -1, offset_s};
-    e[1] = {a, b, owner, -1, -1, -offset_s};
+    e[0] = {b, a, owner, offset_s};
+    e[1] = {a, b, owner, -offset_s};
   }
   int edgeCount() const { return static_cast<int>(edges_.size()); }
 
@@ -80,7 +80,10 @@ class ConstraintGraph {
   // re-solves from the previous solution (valid because added constraints only raise the least
   // solution). On a positive cycle they are switched off again, the previous solution is
   // restored, and false is returned; cycleOwners() is filled only when want_cycle is set.
-  bool enable(std::span<const int> soft_equalities, bool want_cycle = false);
+  // Accepted equalities join the rigid groups that mayFit() tests, unless groups is kSkip (for
+  // the last equalities a caller tries: a later mayFit() would then only say true more often).
+  enum class Groups { kRecord, kSkip };
+  bool enable(std::span<const int> soft_equalities, bool want_cycle = false, Groups groups = Groups::kRecord);
   // False when switching the soft equality on is certain to fail: its two points are already
   // tied by equalities at another distance, or one of its two edges alone would raise a point
   // past the latest time the hard edges allow it (latest(), computed by solve()). True says
@@ -91,7 +94,7 @@ class ConstraintGraph {
   // mayFit(): a tier's run of ids tested in one call.
   void appendMayFit(int first, int end, std::vector<int>& out);
   // Per node, the latest time the hard edges allow (+infinity when nothing bounds it), as of
-  // the last solve().
+  // the last solve(); 0 for node 0, the block start, at any time.
   const std::vector<double>& latest() const { return latest_; }
 
   const std::vector<double>& times() const { return dist_; }
@@ -109,7 +112,7 @@ class ConstraintGraph {
   int add(bool bounded, int owner) {
     nodes_v_.push_back({-1, -1, -1, -1, owner, -1, 0.0});
     if (!bounded) unbounded_.push_back(nodes_);
-    latest_.push_back(std::numeric_limits<double>::infinity());
+    latest_.push_back(nodes_ == 0 ? 0.0 : std::numeric_limits<double>::infinity());
     if ((nodes_ & 63) == 0 && pass_.size() <= static_cast<size_t>(nodes_ >> 6)) {
       pass_.push_back(0);
       next_pass_.push_back(0);
@@ -129,7 +132,7 @@ class ConstraintGraph {
   // scanned.
   [[gnu::always_inline]] int add(int from, int to, double weight_s, int owner, bool soft) {
     const int e = static_cast<int>(edges_.size());
-    edges_.push_back({from, to, owner, -1, -1, weight_s});
+    edges_.push_back({from, to, owner, weight_s});
     if (!soft) {
       Node& source = nodes_v_[static_cast<size_t>(from)];
       (source.tail < 0 ? source.head : edges_[static_cast<size_t>(source.tail)].next) = e;
@@ -148,9 +151,12 @@ class ConstraintGraph {
   int find(int node, double& offset);  // the root; offset = t[node] - t[root]
   void unite(int a, int b, double offset_s);  // t[a] == t[b] + offset_s
   bool run(bool record_undo, bool want_cycle);
-  // run() compiled per mode: the tests of the two flags leave the relaxation loop.
-  template <bool kRecordUndo, bool kWantCycle>
-  bool runIn();
+  // The node queues of run(): any number of words, or one word in registers.
+  class WordQueue;
+  class OneWordQueue;
+  // run() compiled per mode and queue: the tests of the two flags leave the relaxation loop.
+  template <bool kWantCycle, bool kRecordUndo = false, class Queue>
+  bool runIn(Queue q);
   // Whether walking at most max_steps + 1 predecessors from node comes back to it; each step
   // counts as work.
   bool predecessorsLoop(int node, int max_steps, uint64_t& work) const;
@@ -185,8 +191,12 @@ class ConstraintGraph {
 
   int nodes_ = 0;
   uint64_t work_ = 0;
-  int watched_ = -1;  // see enable()
   struct Edge {
+    // Left unset: the room addSoftEqualities() makes is filled by setSoftEquality(), and
+    // zeroing it first cost as much as filling it.
+    Edge() {}
+    Edge(int from_node, int to_node, int owner_id, double weight_s)
+        : from(from_node), to(to_node), owner(owner_id), next(-1), next_in(-1), weight(weight_s) {}
     int from, to, owner;
     int next;     // in the source's out list or soft list
     int next_in;  // in the target's incoming list (hard edges)
@@ -197,14 +207,14 @@ class ConstraintGraph {
     int soft_head;   // soft edges that are on
     int in_head;     // incoming hard edges
     int bound_owner;   // owner of t >= t[0] (addNode(owner))
-    int group;         // union-find parent (rigid groups), -1 at a root
+    int group;         // union-find parent (rigid groups); at a root, -1 - its rank
     double group_off;  // t[node] - t[group]
   };
   std::vector<Edge> edges_;
   std::vector<Node> nodes_v_;
   std::vector<double> dist_;
   // Per node, the latest time the hard edges allow: raising a node past it makes the system
-  // infeasible at once, with no need to find the cycle.
+  // infeasible at once, with no need to find the cycle. Node 0's is 0 from its creation on.
   std::vector<double> latest_;
   std::vector<int> pred_edge_;
   // Per node, for run(): twice the raises so far, plus 1 while the node is queued (the bit
