@@ -105,17 +105,35 @@ struct TextCollector {
   }
 };
 
+// Markers: their content is not read as speech text.
+bool isMarker(std::string_view local) { return is(local, "sync") || is(local, "tm") || is(local, "mark"); }
+
+enum class Collected : uint8_t { Ok, Failed, WhitespaceDropped };
+
 // Walks container's subtree in document order (no recursion), taking text and markers.
 // Nested <description> elements are skipped; so are the container's own children when
 // skip_text_child is set (the pre-1.0 form, where a <text> child has been tried already).
-bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
+// In a tree without white-space-only text (XmlSource::whitespaceTextDropped), such a node
+// matters only where it would separate two words: between text that ends in a word and text
+// that starts with one. There, when the source between them may hold one, the walk stops
+// with WhitespaceDropped (readSpeechContent then reads the tree that has them).
+Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
   tc.reserve(ctx.src.sourceSpan(container));
+  const bool dropped = ctx.src.whitespaceTextDropped() && ctx.src.offsetOf(container.name()) != std::string_view::npos;
+  size_t text_end = 0;  // where the last text that added a character ends, in the source
   pugi::xml_node n = container.first_child();
   while (!isNull(n)) {
     bool descend = false;
     const pugi::xml_node_type type = n.type();
     if (type == pugi::node_pcdata || type == pugi::node_cdata) {
-      tc.add(n.value());
+      const std::string_view piece = n.value();
+      if (dropped && !piece.empty()) {
+        const size_t start = ctx.src.offsetOf(piece.data());
+        if (tc.in_word && !isXmlSpace(piece[0]) && ctx.src.mayHoldWhitespaceText(text_end, start))
+          return Collected::WhitespaceDropped;
+        text_end = start + piece.size();
+      }
+      tc.add(piece);
     } else if (type == pugi::node_element) {
       const char* const qname = n.name();
       const std::string_view local = localName(qname);
@@ -124,7 +142,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         ctx.rewrite(Rewrite::TmMarkers, ctx.src.posOfElement(n, qname), "<tm id> markers read as <sync id> (time= is seconds after the speech start)");
       if (is_mark && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
         ctx.rewrite(Rewrite::SsmlMark, ctx.src.posOfElement(n, qname), "<mark name> markers read as <sync id> (a leading \"speechId:\" is stripped)");
-      if (is(local, "sync") || is_tm || is_mark) {
+      if (isMarker(local)) {
         // The first id= (name= on <mark>) and the first time=, in one pass. Their values (and
         // the time's name, for its position), not handles: a null handle is a call to make.
         const char* id_value = nullptr;
@@ -169,7 +187,7 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
               ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(time_name, n),
                         "marker time=\"" + normaliseSpace(time_value) + "\" is not a time in seconds; behaviour dropped", beh.id);
               beh.markers.pop_back();
-              return false;
+              return Collected::Failed;
             }
             m.time_s = *v;
           }
@@ -191,10 +209,27 @@ bool collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextColle
         break;
       }
       n = n.parent();
-      if (isNull(n) || n == container) return true;
+      if (isNull(n) || n == container) return Collected::Ok;
     }
   }
-  return true;
+  return Collected::Ok;
+}
+
+// collect, again over the tree with white-space-only text when the first walk asks for it,
+// as if that walk had not been made (its diagnostics and markers undone).
+bool collectText(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
+  const size_t diagnostics = ctx.out.size();
+  const auto reported = ctx.reported;
+  Collected result = collect(ctx, container, beh, tc);
+  if (result == Collected::WhitespaceDropped) {
+    auto& items = ctx.out.items();
+    items.erase(items.begin() + static_cast<ptrdiff_t>(diagnostics), items.end());
+    ctx.reported = reported;
+    beh.markers.clear();
+    tc = TextCollector{};
+    result = collect(ctx, ctx.src.withWhitespaceText(container), beh, tc);
+  }
+  return result == Collected::Ok;
 }
 
 // The first <text> child and the highest-priority description this reader supports (SSML),
@@ -248,12 +283,12 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry*
     pugi::xml_node speak = desc;
     for (pugi::xml_node c = desc.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element && localName(c.name()) == "speak") speak = c;
-    if (!collect(ctx, speak, beh, tc)) return false;
+    if (!collectText(ctx, speak, beh, tc)) return false;
   } else if (!isNull(text_el)) {
-    if (!collect(ctx, text_el, beh, tc)) return false;
+    if (!collectText(ctx, text_el, beh, tc)) return false;
   } else if (ctx.legacy()) {
     pugi::xml_attribute text_attr = el.attribute("text");
-    if (!collect(ctx, el, beh, tc)) return false;
+    if (!collectText(ctx, el, beh, tc)) return false;
     if (text_attr) {
       tc = TextCollector{};
       tc.add(text_attr.value());

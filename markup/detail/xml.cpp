@@ -219,6 +219,8 @@ bool startsWithBmlRoot(std::string_view text) {
 bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostics& out) {
   file_ = file;
   text_ = bytes;
+  whitespace_dropped_ = false;
+  whitespaced_.reset();
   const LineIndex::Scan scan = lines_.build(text_);
   indexed_ = true;
   if (scan.bad != std::string_view::npos) {
@@ -248,11 +250,15 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     // same values. The copy's text nodes change too, which only the BML reader may see: it
     // reads text (speech) through white-space normalisation alone, where a tab or newline and
     // a space are the same.
-    std::memcpy(buffer_, bytes.data(), buffer_size_);
-    lines_.spaceOutLineBreaks(buffer_);
-    if (std::memchr(buffer_, '\t', buffer_size_) != nullptr) std::replace(buffer_, buffer_ + buffer_size_, '\t', ' ');
+    copySpacedOut(buffer_);
     options &= ~pugi::parse_wconv_attribute;
     spaced_out = true;
+    // Nor are white-space-only text nodes made (whitespaceTextDropped), unless the depth check
+    // below is to walk the tree: it counts text nodes as a level.
+    if (text_.size() < kMinTooDeepBytes || scan.angle_brackets <= kMaxDepth) {
+      options &= ~pugi::parse_ws_pcdata;
+      whitespace_dropped_ = true;
+    }
   } else if (buffer_size_ > 0) {
     std::memcpy(buffer_, bytes.data(), buffer_size_);
   }
@@ -262,8 +268,11 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     // Parsed again as the general path would, so that a malformed document is reported
     // exactly as it is without the shortcut.
     std::memcpy(buffer_, bytes.data(), buffer_size_);
+    options = general;
+    whitespace_dropped_ = false;
     result = doc_.load_buffer_inplace(buffer_, buffer_size_, general, pugi::encoding_utf8);
   }
+  options_ = options;
   if (!result) {
     size_t offset = result.offset < 0 ? 0 : static_cast<size_t>(result.offset);
     // A mismatched end tag is reported at its name; point at its '<' as for any element.
@@ -304,6 +313,59 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
     n = n.next_sibling();
   }
   return true;
+}
+
+void XmlSource::copySpacedOut(char* out) const {
+  std::memcpy(out, text_.data(), buffer_size_);
+  lines_.spaceOutLineBreaks(out);
+  if (std::memchr(out, '\t', buffer_size_) != nullptr) std::replace(out, out + buffer_size_, '\t', ' ');
+}
+
+bool XmlSource::mayHoldWhitespaceText(size_t from, size_t to) const {
+  to = std::min(to, text_.size());
+  for (size_t i = from; i < to; ++i) {
+    if (text_[i] != '>') continue;
+    size_t k = i + 1;
+    while (k < to && isXmlSpace(text_[k])) ++k;
+    if (k > i + 1 && k < to && text_[k] == '<') return true;
+  }
+  return false;
+}
+
+pugi::xml_node XmlSource::withWhitespaceText(pugi::xml_node element) const {
+  if (!whitespace_dropped_ || isNull(element)) return element;
+  const size_t offset = offsetOf(element.name());
+  if (offset == std::string_view::npos) return element;
+  if (!whitespaced_) {
+    // The same bytes as the first parse, parsed with the same options and the white space.
+    auto w = std::make_unique<Whitespaced>();
+    w->buffer.reset(new char[buffer_size_]);
+    copySpacedOut(w->buffer.get());
+    w->doc.load_buffer_inplace(w->buffer.get(), buffer_size_, options_ | pugi::parse_ws_pcdata, pugi::encoding_utf8);
+    whitespaced_ = std::move(w);
+  }
+  // The element whose name lies at the same offset, in document order.
+  const char* const name = whitespaced_->buffer.get() + offset;
+  const pugi::xml_node root = whitespaced_->doc.document_element();
+  for (pugi::xml_node n = root; !isNull(n);) {
+    if (n.type() == pugi::node_element && n.name() == name) return n;
+    if (pugi::xml_node child = n.first_child(); !isNull(child)) {
+      n = child;
+      continue;
+    }
+    while (!isNull(n) && n != root && isNull(n.next_sibling())) n = n.parent();
+    if (isNull(n) || n == root) break;
+    n = n.next_sibling();
+  }
+  return element;  // not reached: both parses make the same elements
+}
+
+SourcePos XmlSource::posOfNameElsewhere(const char* name, pugi::xml_node element) const {
+  if (whitespaced_) {
+    const char* const begin = whitespaced_->buffer.get();
+    if (name >= begin && name < begin + buffer_size_) return lines_.at(static_cast<size_t>(name - begin));
+  }
+  return pos(element);
 }
 
 SourcePos XmlSource::pos(pugi::xml_node node) const {

@@ -140,7 +140,7 @@ class XmlSource {
   // it lies in the buffer; the element's position when the name is not in the buffer.
   SourcePos posOfName(const char* name, pugi::xml_node element) const {
     if (name >= buffer_ && name < buffer_ + buffer_size_) return lines_.at(static_cast<size_t>(name - buffer_));
-    return pos(element);
+    return posOfNameElsewhere(name, element);
   }
   // Position of the first character of the attribute's name in the start tag; falls back to
   // the element when the attribute cannot be found.
@@ -160,7 +160,31 @@ class XmlSource {
   // inside the element, so enough to reserve for it.
   size_t sourceSpan(pugi::xml_node element) const;
 
+  // White-space-only text nodes (the indentation between elements) are left out of the tree of
+  // a <bml>/<act> document parsed on load's fast path, which builds the tree faster without
+  // them. Only a reader of text can tell: the BML reader reads text (speech) only where it
+  // asks mayHoldWhitespaceText and, where one may be missing, withWhitespaceText. pugixml's
+  // tree is otherwise the same, and the depth check never walks such a tree.
+  bool whitespaceTextDropped() const { return whitespace_dropped_; }
+  // The element of the document as pugixml parses it with its white-space-only text nodes: the
+  // element itself unless whitespaceTextDropped(), else the element at the same offset of a
+  // second parse, made on the first call. Its subtree holds every node of element's, and the
+  // white-space-only text between them. Names and values in it have positions (posOfName,
+  // posOfElement, pos) as the first tree's do.
+  pugi::xml_node withWhitespaceText(pugi::xml_node element) const;
+  // Whether source bytes [from, to) may hold a white-space-only text node: a '>' followed by
+  // white space and a '<'. False means none lies there; true may also be a '>' in text.
+  bool mayHoldWhitespaceText(size_t from, size_t to) const;
+  // Offset in the source of a name or value pugixml parsed in place, npos when it is not in
+  // the buffer.
+  size_t offsetOf(const char* p) const {
+    return p >= buffer_ && p < buffer_ + buffer_size_ ? static_cast<size_t>(p - buffer_) : std::string_view::npos;
+  }
+
  private:
+  SourcePos posOfNameElsewhere(const char* name, pugi::xml_node element) const;
+  // Copies the caller's bytes to out (buffer_size_ of them) with tabs and newlines made spaces.
+  void copySpacedOut(char* out) const;
   std::string_view text_;  // the caller's bytes, untouched
   // pugixml's in-place copy: in inline_ when the document fits (a typical block does), so that
   // reading one allocates nothing for it.
@@ -173,6 +197,14 @@ class XmlSource {
   pugi::xml_document doc_;
   LineIndex lines_;
   bool indexed_ = false;
+  bool whitespace_dropped_ = false;
+  unsigned options_ = 0;  // pugixml's parse options of doc_
+  // withWhitespaceText's parse, with its own copy of the bytes.
+  struct Whitespaced {
+    std::unique_ptr<char[]> buffer;
+    pugi::xml_document doc;
+  };
+  mutable std::unique_ptr<Whitespaced> whitespaced_;
 };
 
 // Whether a node handle is null, read from the handle itself: pugixml's operator bool is an

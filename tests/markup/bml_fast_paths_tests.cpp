@@ -107,9 +107,84 @@ void checkSpeech(const std::string& xml, const std::string& plain, const std::ve
   for (size_t m = 0; m < expected.size(); ++m) CHECK(s.markers[m].word_index == expected[m]);
 }
 
+// A block read as XmlSource::load's fast path parses it (a <bml> root first: no
+// white-space-only text nodes in the tree) reads as the same block behind a comment (parsed
+// with them): the same block, diagnostics and positions, but for columns on the first line.
+void checkReadAlikeWithAndWithoutWhiteSpaceText(const std::string& body) {
+  CAPTURE(body);
+  const Read fast = read(body), general = read("<!---->" + body);
+  const auto afterFirstLine = [](const Read& r) {
+    std::string out;
+    for (const Block& b : r.doc.blocks) {
+      const std::string dump = dumpBlock(b);
+      out += dump.substr(dump.find('\n') + 1);
+    }
+    for (const Diagnostic& d : r.diags.items())
+      out += d.code + " " + d.message + " " + d.feedback_id + " " + std::to_string(d.pos.line) + ":" +
+             (d.pos.line == 1 ? std::string("?") : std::to_string(d.pos.column)) + "\n";
+    return out;
+  };
+  CHECK(fast.doc.blocks.size() == general.doc.blocks.size());
+  CHECK(afterFirstLine(fast) == afterFirstLine(general));
+}
+
+// A <speech> block with this content in its <text>.
+std::string speechBlock(const std::string& text) {
+  return kOpen + "<speech id=\"s1\">\n  <text>" + text + "</text>\n</speech>\n  <gesture id=\"g1\" lexeme=\"BEAT\"/>\n</bml>\n";
+}
+
 }  // namespace
 
 TEST_SUITE("markup") {
+
+TEST_CASE("speechTextReadsAlikeWhetherWhiteSpaceOnlyTextNodesAreParsedOrNot") {
+  // White space between two tags is a node of its own only when pugixml keeps such nodes; the
+  // fast path does not, and it separates two words wherever it lies between them.
+  for (const std::string text :
+       {"a<sync id=\"m1\"/> <sync id=\"m2\"/>b", "a<sync id=\"m1\"/>\n\t<sync id=\"m2\"/>b",
+        "a<sync id=\"m1\"/><sync id=\"m2\"/>b", "a <sync id=\"m1\"/> <sync id=\"m2\"/> b",
+        "a<!-- c --> <sync id=\"m1\"/>b", "a<!-- c --> b", "a <!-- c --><sync id=\"m1\"/>b",
+        "a<sync id=\"m1\"/> <!-- c -->b", "a<![CDATA[]]> <![CDATA[b]]>", "a<![CDATA[ ]]>b", "a<![CDATA[b]]>c",
+        "a<sync id=\"m1\">  </sync>b", "a<sync id=\"m1\"/> <sync id=\"m1\"/>b", "a<sync/> <sync/>b",
+        "<sync id=\"m0\"/>a<sync id=\"m1\" time=\"x\"/> b", "a<sync id=\"m0\"/> <sync id=\"m1\" time=\"x\"/>b",
+        "a<tm id=\"t1\"/> <tm id=\"t2\"/>b", "a<emphasis>b</emphasis> <emphasis>c</emphasis>d",
+        "a<emphasis> </emphasis>b", "a<emphasis><sync id=\"m1\"/> </emphasis>b", "a<emphasis>b </emphasis>c",
+        "a<description> x </description> <sync id=\"m1\"/>b", "a<description> x </description>b",
+        "a<e><f/> </e><g/>b", "a<?pi x?> b", "a<?pi x?> <sync id=\"m1\"/>b", "a > <sync id=\"m1\"/>b",
+        "a>  <sync id=\"m1\"/>b", "\n  a<sync id=\"m1\"/>\n  ", "<sync id=\"m1\"/> a <sync id=\"m2\"/>", ""})
+    checkReadAlikeWithAndWithoutWhiteSpaceText(speechBlock(text));
+  // The SSML description level, and speech text directly inside <speech> (Vienna draft).
+  checkReadAlikeWithAndWithoutWhiteSpaceText(
+      kOpen + "<speech id=\"s1\"><text>x</text>\n<description priority=\"1\" type=\"application/ssml+xml\">\n"
+              "<speak>a<mark name=\"s1:m1\"/> <mark name=\"m2\"/>b<mark name=\"m2\"/></speak></description></speech>\n</bml>\n");
+  checkReadAlikeWithAndWithoutWhiteSpaceText(
+      "<bml id=\"b1\">\n<speech id=\"s1\">a<tm id=\"t1\"/> <tm id=\"t2\"/>b</speech>\n"
+      "<speech id=\"s2\">c<tm id=\"t1\"/><tm id=\"t2\"/>d</speech>\n</bml>\n");
+}
+
+TEST_CASE("randomSpeechTextsReadAlikeWhetherWhiteSpaceOnlyTextNodesAreParsedOrNot") {
+  // Words, white space, markers (some with content, some repeated), comments, CDATA and nested
+  // elements in any order.
+  const std::string tokens[] = {"a", "word", " ", "  ", "\n\t", "<sync id=\"m1\"/>", "<sync id=\"m2\"/>",
+                                "<sync id=\"m3\"> </sync>", "<!-- c -->", "<![CDATA[ ]]>", "<![CDATA[w]]>", "<e>",
+                                "<e> </e>", "<description> d </description>", "<mark name=\"k\"/>", ">"};
+  XorShift rng{0x51ED270B27D3A6B9ull};
+  for (int k = 0; k < 600; ++k) {
+    std::string text;
+    int open = 0;
+    for (size_t t = 1 + rng.next(24); t > 0; --t) {
+      const size_t pick = rng.next(17);
+      if (pick == 16) {
+        if (open > 0) text += "</e>", --open;
+        continue;
+      }
+      text += tokens[pick];
+      open += pick == 11;
+    }
+    for (; open > 0; --open) text += "</e>";
+    checkReadAlikeWithAndWithoutWhiteSpaceText(speechBlock(text));
+  }
+}
 
 TEST_CASE("aBlockWhoseReferencesAllResolveReadsAsItDoesBesideOneThatDoesNot") {
   // With an unresolvable behaviour added (last, so that nothing refers to it), the general

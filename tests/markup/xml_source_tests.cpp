@@ -134,6 +134,22 @@ TEST_CASE("theDepthLimitCountsNestingNotElements") {
   CHECK(deep.items()[0].pos.column == 1);
 }
 
+TEST_CASE("whiteSpaceTextNestedTooDeepIsRejectedWhicheverWayTheDocumentIsParsed") {
+  // Text is a level of nesting, white space alone too: below 256 nested elements it is one too
+  // many, behind a comment (parsed with white-space-only text) or not (the fast path, which
+  // keeps it in a document that the depth check walks).
+  std::string text = kHead;
+  for (int i = 0; i < 256; ++i) text += "<x:e xmlns:x=\"urn:x\">";
+  text += " \n\t ";
+  for (int i = 0; i < 256; ++i) text += "</x:e>";
+  text += "</bml>\n";
+  for (const std::string& prefix : {std::string(), std::string("<!---->")}) {
+    Diagnostics deep = read(prefix + text);
+    REQUIRE(deep.size() == 1);
+    CHECK(deep.items()[0].message == "document nested deeper than 256 elements");
+  }
+}
+
 TEST_CASE("theShortestDocumentNestedTooDeepIsStillRejected") {
   // Shorter documents skip the depth check (kMinTooDeepBytes): this one, the root and 256
   // elements with content around one character, is exactly that long and must fail it.
