@@ -421,6 +421,14 @@ std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix)
 std::string_view namespaceOf(pugi::xml_node node) { return namespaceOfPrefix(node, prefixOf(node.name())); }
 
 std::optional<double> parseNumber(std::string_view text) {
+  // A digit, or a digit, a dot and a digit (start="0", amount="0.4", the offset of "s1:tm3+0.2"),
+  // read at once as the loop below reads them.
+  if (const size_t n = text.size(); n == 1 || n == 3) {
+    const auto digit = [](char c) { return static_cast<unsigned>(c - '0') <= 9; };
+    if (n == 1 && digit(text[0])) return static_cast<double>(text[0] - '0');
+    if (n == 3 && digit(text[0]) && text[1] == '.' && digit(text[2]))
+      return static_cast<double>((text[0] - '0') * 10 + (text[2] - '0')) / 1e1;
+  }
   size_t b = 0, e = text.size();
   while (b < e && isXmlSpace(text[b])) ++b;
   while (e > b && isXmlSpace(text[e - 1])) --e;

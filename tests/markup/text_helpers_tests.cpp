@@ -80,6 +80,9 @@ TEST_CASE("parseNumberReadsShortDecimalsExactlyAsFromChars") {
                            "\t12\n", "0x10", "inf", "nan", "-inf", "1,5", "1 5", "12a", "999999999999999",
                            "0.123456789012345", "0.1234567890123456"})
     checkNumber(text);
+  // Every short text over digits, a dot, signs, white space and a letter (one, three and five
+  // characters take the short-number path, or just miss it).
+  for (const std::string& text : allStrings("059.-+ e", 5)) checkNumber(text);
   // Random digit strings around the fast path's 15-digit limit, with the dot anywhere.
   uint64_t state = 88172645463325252ull;
   for (int k = 0; k < 20000; ++k) {
