@@ -111,8 +111,7 @@ bool isMarker(std::string_view local) { return is(local, "sync") || is(local, "t
 enum class Collected : uint8_t { Ok, Failed, WhitespaceDropped };
 
 // Walks container's subtree in document order (no recursion), taking text and markers.
-// Nested <description> elements are skipped; so are the container's own children when
-// skip_text_child is set (the pre-1.0 form, where a <text> child has been tried already).
+// Nested <description> elements and the content of markers are skipped.
 // In a tree without white-space-only text (XmlSource::whitespaceTextDropped), such a node
 // matters only where it would separate two words: between text that ends in a word and text
 // that starts with one. There, when the source between them may hold one, the walk stops
