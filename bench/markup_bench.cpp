@@ -30,6 +30,23 @@ size_t totalBytes(const std::vector<std::string>& blocks) {
   return n;
 }
 
+const std::string kFile = "bench.bml";
+
+// One block's bytes read as the CLI reads a file.
+anima::markup::Document readBytes(const std::string& bytes, anima::markup::Diagnostics& diags) {
+  anima::markup::ReadOptions options;
+  options.file = kFile;
+  return anima::markup::readDocument(bytes, options, diags);
+}
+
+// Reads the bytes and submits every block read to composer at submitted_s.
+void readAndSubmit(const std::string& bytes, anima::scheduler::Composer& composer, double submitted_s) {
+  anima::markup::Diagnostics diags;
+  auto doc = readBytes(bytes, diags);
+  for (auto& block : doc.blocks)
+    composer.submit(std::make_shared<const anima::markup::Block>(std::move(block)), kFile, submitted_s, diags);
+}
+
 void pugixmlParse(benchmark::State& state, size_t bytes) {
   auto blocks = blocksOfSize(bytes);
   pugi::xml_document doc;
@@ -50,12 +67,7 @@ void parseSchedule(benchmark::State& state, size_t bytes) {
     anima::scheduler::Composer composer(speech, scene);
     double t = 0;
     for (const auto& b : blocks) {
-      anima::markup::Diagnostics diags;
-      anima::markup::ReadOptions options;
-      options.file = "bench.bml";
-      auto doc = anima::markup::readDocument(b, options, diags);
-      for (auto& block : doc.blocks)
-        composer.submit(std::make_shared<const anima::markup::Block>(std::move(block)), options.file, t, diags);
+      readAndSubmit(b, composer, t);
       t += 100.0;  // one block after the other: ids never clash
     }
     benchmark::DoNotOptimize(composer.plans().data());
@@ -73,12 +85,7 @@ void parseScheduleNoHistory(benchmark::State& state, size_t bytes) {
   for (auto _ : state) {
     for (const auto& b : blocks) {
       anima::scheduler::Composer composer(speech, scene);
-      anima::markup::Diagnostics diags;
-      anima::markup::ReadOptions options;
-      options.file = "bench.bml";
-      auto doc = anima::markup::readDocument(b, options, diags);
-      for (auto& block : doc.blocks)
-        composer.submit(std::make_shared<const anima::markup::Block>(std::move(block)), options.file, 0.0, diags);
+      readAndSubmit(b, composer, 0.0);
       benchmark::DoNotOptimize(composer.plans().data());
     }
   }
@@ -107,9 +114,7 @@ void readOnly(benchmark::State& state, size_t bytes) {
   for (auto _ : state) {
     for (const auto& b : blocks) {
       anima::markup::Diagnostics diags;
-      anima::markup::ReadOptions options;
-      options.file = "bench.bml";
-      auto doc = anima::markup::readDocument(b, options, diags);
+      auto doc = readBytes(b, diags);
       benchmark::DoNotOptimize(doc.blocks.data());
     }
   }
