@@ -91,6 +91,11 @@ anima_link(anima_character PUBLIC anima_body anima_face PRIVATE TinyGLTF::TinyGL
 anima_module(anima_realizer realizer)
 anima_link(anima_realizer PUBLIC anima_scheduler anima_body anima_face anima_character
                       PRIVATE nlohmann_json::nlohmann_json)
+# The built-in gesture lexicon, a data file compiled in (realizer/behaviors/gesture_lexicon.h).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/realizer/data/gestures.json ANIMA_GESTURES_JSON)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/realizer/data/gestures_data.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/gestures_data.cpp @ONLY)
+target_sources(anima_realizer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/gestures_data.cpp)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})

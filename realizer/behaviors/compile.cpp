@@ -1,0 +1,276 @@
+#include "realizer/behaviors/compile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include "markup/behavior_types.h"
+#include "scheduler/speech_timing.h"
+
+namespace anima::realizer {
+namespace {
+
+using markup::BehaviorType;
+constexpr float kDeg = 3.14159265358979f / 180.0f;
+
+struct Times {
+  const scheduler::BlockPlan& plan;
+  const scheduler::PlannedBehavior& b;
+  double at(std::string_view key, double fallback) const {
+    for (uint32_t i = 0; i < b.sync_count; ++i) {
+      const auto& s = plan.syncs[b.first_sync + i];
+      if (s.key == key) return plan.start_s + s.time_s;
+    }
+    return fallback;
+  }
+};
+
+PhaseTimes phases(const Times& t) {
+  PhaseTimes p;
+  p.start_s = t.at("start", t.plan.start_s);
+  p.end_s = std::max(t.at("end", p.start_s), p.start_s);
+  p.ready_s = std::clamp(t.at("ready", t.at("attackPeak", p.start_s + 0.3 * (p.end_s - p.start_s))), p.start_s, p.end_s);
+  p.relax_s = std::clamp(t.at("relax", p.start_s + 0.7 * (p.end_s - p.start_s)), p.ready_s, p.end_s);
+  p.stroke_start_s = std::clamp(t.at("strokeStart", p.ready_s), p.ready_s, p.relax_s);
+  p.stroke_end_s = std::clamp(t.at("strokeEnd", p.relax_s), p.stroke_start_s, p.relax_s);
+  p.stroke_s = std::clamp(t.at("stroke", 0.5 * (p.stroke_start_s + p.stroke_end_s)), p.stroke_start_s, p.stroke_end_s);
+  return p;
+}
+
+HeadMotion headMotion(std::string_view lexeme) {
+  struct Entry {
+    std::string_view name;
+    HeadMotion motion;
+  };
+  static constexpr Entry kTable[] = {
+      {"NOD", HeadMotion::Nod},         {"SHAKE", HeadMotion::Shake},          {"TILT", HeadMotion::Tilt},
+      {"TILT_LEFT", HeadMotion::TiltLeft}, {"TILT_RIGHT", HeadMotion::TiltRight}, {"TURN_LEFT", HeadMotion::TurnLeft},
+      {"TURN_RIGHT", HeadMotion::TurnRight}, {"TURN_UP", HeadMotion::TurnUp},  {"TURN_DOWN", HeadMotion::TurnDown},
+      {"TOSS", HeadMotion::Toss},       {"WIGGLE", HeadMotion::Wiggle},        {"WAGGLE", HeadMotion::Waggle},
+      {"ORIENT", HeadMotion::Orient},
+  };
+  for (const Entry& e : kTable)
+    if (e.name == lexeme) return e.motion;
+  // Generator names by their parts (Greta's UP, DOWN_ASIDE_LEFT, ...).
+  auto has = [&](std::string_view part) { return lexeme.find(part) != std::string_view::npos; };
+  if (has("NOD") || has("DOWN")) return HeadMotion::Nod;
+  if (has("SHAKE") || has("NEGAT")) return HeadMotion::Shake;
+  if (has("LEFT")) return has("TILT") ? HeadMotion::TiltLeft : HeadMotion::TurnLeft;
+  if (has("RIGHT")) return has("TILT") ? HeadMotion::TiltRight : HeadMotion::TurnRight;
+  if (has("UP")) return HeadMotion::TurnUp;
+  if (has("TILT") || has("ASIDE")) return HeadMotion::Tilt;
+  return HeadMotion::Nod;
+}
+
+GazeInfluence influence(std::string_view s) {
+  if (s == "EYES") return GazeInfluence::Eyes;
+  if (s == "HEAD" || s == "NECK") return GazeInfluence::Neck;
+  if (s == "SHOULDER") return GazeInfluence::Shoulder;
+  if (s == "WAIST" || s == "TORSO") return GazeInfluence::Waist;
+  if (s == "WHOLE" || s == "BODY") return GazeInfluence::Whole;
+  return GazeInfluence::Auto;
+}
+
+// offsetDirection as a unit step in (yaw: + left, pitch: + up).
+void offsetDirection(std::string_view d, float& yaw, float& pitch) {
+  yaw = pitch = 0.0f;
+  if (d.find("RIGHT") != std::string_view::npos) yaw = -1.0f;
+  if (d.find("LEFT") != std::string_view::npos) yaw = 1.0f;
+  if (d.find("UP") != std::string_view::npos) pitch = 1.0f;
+  if (d.find("DOWN") != std::string_view::npos) pitch = -1.0f;
+  const float n = std::sqrt(yaw * yaw + pitch * pitch);
+  if (n > 0.0f) yaw /= n, pitch /= n;
+}
+
+}  // namespace
+
+CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const CompileOptions& options,
+                       markup::Diagnostics& diagnostics) {
+  CompiledRun run;
+  const scheduler::Scene fallback_scene = scheduler::defaultScene();
+  const scheduler::Scene& scene = options.scene ? *options.scene : fallback_scene;
+  const GestureLexicon& lexicon = options.lexicon ? *options.lexicon : GestureLexicon::builtIn();
+
+  // Characters in order of first appearance; unnamed behaviours belong to the first.
+  for (const auto& plan : plans) {
+    if (!scheduler::started(plan)) continue;
+    for (const auto& b : plan.behaviors) {
+      const markup::Behavior& beh = plan.ir(b);
+      const std::string& id = beh.character.empty() ? plan.block->character : beh.character;
+      if (!id.empty() && std::find(run.characters.begin(), run.characters.end(), id) == run.characters.end())
+        run.characters.push_back(id);
+    }
+  }
+  if (run.characters.empty()) run.characters.push_back("anima");
+  auto characterOf = [&](const std::string& id) {
+    auto it = std::find(run.characters.begin(), run.characters.end(), id);
+    return it == run.characters.end() ? 0 : static_cast<int>(it - run.characters.begin());
+  };
+
+  int order = 0;
+  for (const auto& plan : plans) {
+    if (!scheduler::started(plan)) continue;
+    const bool interrupted = plan.status == scheduler::BlockStatus::Interrupted;
+    for (const auto& b : plan.behaviors) {
+      const markup::Behavior& beh = plan.ir(b);
+      const Times times{plan, b};
+      Program p;
+      p.t = phases(times);
+      p.order = order++;
+      p.id = plan.block->id + ":" + beh.id;
+      const std::string& who = beh.character.empty() ? plan.block->character : beh.character;
+      p.character = characterOf(who);
+      if (interrupted && plan.end_s < p.t.end_s) p.cut_s = std::max(plan.end_s, p.t.start_s);
+      if (interrupted && plan.end_s <= p.t.start_s) continue;  // never started
+      run.end_s = std::max(run.end_s, std::min(p.t.end_s, p.cut_s + 0.5));
+      const std::string feedback_id = plan.block->id + ":" + beh.id;
+      auto warn = [&](markup::BmlWarning type, const std::string& message) {
+        diagnostics.report(markup::Severity::Warning, type, {}, plan.file, beh.pos, message, feedback_id);
+      };
+      auto target = [&](const markup::Param* param) -> bool {
+        if (!param) return false;
+        auto it = scene.targets.find(param->text);
+        if (it == scene.targets.end()) {
+          // A name in the scene's character list resolves later (another character's head).
+          auto c = std::find(run.characters.begin(), run.characters.end(), param->text);
+          if (c == run.characters.end()) return false;
+          p.target_character = static_cast<int>(c - run.characters.begin());
+          return true;
+        }
+        p.target = glm::vec3(static_cast<float>(it->second[0]), static_cast<float>(it->second[1]), static_cast<float>(it->second[2]));
+        return true;
+      };
+      const markup::Param* mode = beh.param("mode");
+      const std::string_view mode_text = mode ? std::string_view(mode->text) : std::string_view();
+      auto sideOf = [&](Hands hands, int hint) {
+        if (mode_text.find("LEFT") != std::string_view::npos) return -1;
+        if (mode_text.find("RIGHT") != std::string_view::npos) return 1;
+        if (mode_text.find("BOTH") != std::string_view::npos) return 0;
+        if (hint != 0) return hint;
+        return hands == Hands::Both ? 0 : 1;
+      };
+      switch (beh.type) {
+        case BehaviorType::Gesture: {
+          GestureMatch m = lexicon.resolve(beh.lexeme);
+          if (!m.form) {
+            diagnostics.report(markup::Severity::Warning, markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, {}, plan.file, beh.pos,
+                               "no gesture in the lexicon fits lexeme \"" + beh.lexeme + "\"; " + beh.id + " dropped", feedback_id);
+            continue;
+          }
+          if (!m.exact) warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "gesture lexeme " + m.how);
+          p.kind = ProgramKind::Gesture;
+          p.gesture = m.form;
+          p.side = sideOf(m.form->hands, m.hand);
+          break;
+        }
+        case BehaviorType::Pointing:
+          p.kind = ProgramKind::Pointing;
+          if (!target(beh.param("target"))) continue;
+          p.side = sideOf(Hands::One, p.target.x > 0.2f ? -1 : 1);
+          break;
+        case BehaviorType::Head: {
+          p.kind = ProgramKind::Head;
+          p.head = headMotion(beh.lexeme);
+          p.amount = static_cast<float>(std::clamp(beh.number("amount", 0.5), 0.0, 1.0));
+          double rep = beh.number("repetition", 1.0);
+          if (!(rep > 0.0)) rep = 1.0;
+          p.strokes_s.push_back(p.t.stroke_s);
+          for (int k = 1; k < 64; ++k) {
+            const double at = times.at("stroke:" + std::to_string(k), std::nan(""));
+            if (std::isnan(at)) break;
+            p.strokes_s.push_back(at);
+          }
+          break;
+        }
+        case BehaviorType::HeadDirectionShift: {
+          p.kind = ProgramKind::HeadDirectionShift;
+          if (const markup::Param* axis = beh.param("axis")) {
+            p.by_angles = true;
+            const float a = static_cast<float>(beh.number("angle", 0.0)) * kDeg;
+            if (axis->text == "YAW") p.head_yaw_rad = a;
+            else if (axis->text == "PITCH") p.head_pitch_rad = a;
+            else p.head_roll_rad = a;
+          } else if (!target(beh.param("target"))) {
+            p.by_angles = true;
+          }
+          break;
+        }
+        case BehaviorType::Gaze:
+        case BehaviorType::GazeShift: {
+          p.kind = beh.type == BehaviorType::Gaze ? ProgramKind::Gaze : ProgramKind::GazeShift;
+          const bool has_target = target(beh.param("target"));
+          if (const markup::Param* inf = beh.param("influence")) p.influence = influence(inf->text);
+          float dy = 0, dp = 0;
+          if (const markup::Param* dir = beh.param("offsetDirection")) offsetDirection(dir->text, dy, dp);
+          const float angle = static_cast<float>(beh.number("offsetAngle", 0.0)) * kDeg;
+          p.offset_yaw_rad = dy * angle;
+          p.offset_pitch_rad = dp * angle;
+          if (!has_target) p.target = glm::vec3(0.0f, 1.6f, 2.0f);  // along its offset from ahead
+          break;
+        }
+        case BehaviorType::Posture:
+        case BehaviorType::PostureShift: {
+          p.kind = beh.type == BehaviorType::Posture ? ProgramKind::Posture : ProgramKind::PostureShift;
+          const markup::Param* stance = beh.param("stance");
+          const std::string_view s = stance ? std::string_view(stance->text) : std::string_view("STANDING");
+          p.stance = s.find("SIT") != std::string_view::npos ? Stance::Sitting
+                     : s.find("KNEEL") != std::string_view::npos ? Stance::Kneeling : Stance::Standing;
+          break;
+        }
+        case BehaviorType::Locomotion:
+          p.kind = ProgramKind::Locomotion;
+          if (!target(beh.param("target"))) continue;
+          break;
+        case BehaviorType::Speech: {
+          p.kind = ProgramKind::Speech;
+          SpeechProgram sp;
+          sp.character = p.character;
+          sp.start_s = p.t.start_s;
+          sp.end_s = p.t.end_s;
+          sp.cut_s = p.cut_s;
+          sp.text = beh.text;
+          // Word times: the text model's, mapped piecewise-linearly through the planned markers.
+          std::vector<double> natural = scheduler::TextSpeechModel::wordStarts(beh.text, beh.prosody);
+          const double total = natural.empty() ? 0.0 : natural.back();
+          std::vector<std::pair<double, double>> anchors = {{0.0, sp.start_s}};
+          for (const auto& m : beh.markers) {
+            const double at = times.at(m.id, std::nan(""));
+            if (std::isnan(at) || m.word_index + 1 > natural.size()) continue;
+            anchors.push_back({natural[std::min<size_t>(m.word_index, natural.size() - 1)], at});
+          }
+          anchors.push_back({total, sp.end_s});
+          std::sort(anchors.begin(), anchors.end());
+          auto map = [&](double x) {
+            for (size_t i = 1; i < anchors.size(); ++i) {
+              if (x <= anchors[i].first || i + 1 == anchors.size()) {
+                const auto& a = anchors[i - 1];
+                const auto& c = anchors[i];
+                const double span = c.first - a.first;
+                return span > 1e-9 ? a.second + (c.second - a.second) * (x - a.first) / span : c.second;
+              }
+            }
+            return sp.start_s;
+          };
+          for (size_t w = 0; w + 1 < natural.size(); ++w) sp.word_starts_s.push_back(map(natural[w]));
+          run.speeches.push_back(std::move(sp));
+          break;
+        }
+        case BehaviorType::FaceLexeme:
+        case BehaviorType::FaceFacs:
+        case BehaviorType::Face:
+          p.kind = ProgramKind::Face;
+          break;
+        case BehaviorType::FaceShift:
+          p.kind = ProgramKind::FaceShift;
+          break;
+        case BehaviorType::Wait:
+          continue;
+      }
+      run.programs.push_back(std::move(p));
+      ++run.realized;
+    }
+  }
+  return run;
+}
+
+}  // namespace anima::realizer

@@ -1,0 +1,46 @@
+#pragma once
+// Plans -> programs: each kept behaviour of each started block becomes one Program with its
+// sync times on the realizer clock, its parameters typed and its target resolved. Runs once per
+// run (or per submitted block, live); frames never look at the IR.
+
+#include <string>
+#include <vector>
+
+#include "markup/diagnostics.h"
+#include "realizer/behaviors/gesture_lexicon.h"
+#include "realizer/behaviors/program.h"
+#include "scheduler/composer.h"
+#include "scheduler/plan.h"
+#include "scheduler/scene.h"
+
+namespace anima::realizer {
+
+// A speech to be lip-synced: its words and the planned times of its words.
+struct SpeechProgram {
+  int character = 0;
+  double start_s = 0.0, end_s = 0.0;  // realizer clock
+  double cut_s = kNever;
+  std::string text;
+  std::vector<double> word_starts_s;  // one per whitespace-separated word, realizer clock
+};
+
+struct CompiledRun {
+  std::vector<std::string> characters;  // ids in order of first appearance ("anima" when none is named)
+  std::vector<Program> programs;        // every character's, plan order
+  std::vector<SpeechProgram> speeches;
+  double end_s = 0.0;                   // when everything has ended (retractions included)
+  int realized = 0;                     // behaviours that became programs
+};
+
+struct CompileOptions {
+  const scheduler::Scene* scene = nullptr;  // targets; nullptr = the default scene
+  const GestureLexicon* lexicon = nullptr;  // nullptr = the built-in one
+};
+
+// Warnings (a lexeme read as another, a fractional repetition) go to `diagnostics`, each with a
+// feedback id so that clients hear of them; a behaviour nothing can realize is dropped with
+// CANNOT_CREATE_BEHAVIOR.
+CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const CompileOptions& options,
+                       markup::Diagnostics& diagnostics);
+
+}  // namespace anima::realizer
