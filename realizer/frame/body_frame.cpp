@@ -268,10 +268,7 @@ ArmPose BodyFrame::pointingPose(const Program& p, int side, const HumanoidFk& ba
 ArmPose BodyFrame::programArm(const Program& p, int side, double t, const ArmPose& from, const ArmPose& rest,
                               const HumanoidFk& base) const {
   if (t >= p.cut_s) {
-    Program whole = p;
-    whole.cut_s = kNever;
-    whole.hold_to_next[0] = whole.hold_to_next[1] = false;
-    const ArmPose at_cut = programArm(whole, side, p.cut_s, from, rest, base);
+    const ArmPose at_cut = programArm(p, side, p.cut_s - 1e-9, from, rest, base);
     return blendPose(at_cut, rest, ease((t - p.cut_s) / kRetract_s));
   }
   const PhaseTimes& s = p.t;
@@ -367,9 +364,11 @@ glm::vec3 BodyFrame::headMotion(double t) const {
       }
       if (n < 48) kt[n] = time, kv[n] = value, ++n;
     };
+    // Anticipation before a single-direction stroke; an oscillation swings from the centre.
+    const float before = oscillate ? 0.0f : -0.12f * a;
     key(s.start_s, 0.0f);
-    key(s.ready_s, -0.12f * a);  // anticipation
-    key(s.stroke_start_s, -0.12f * a);
+    key(s.ready_s, before);
+    key(s.stroke_start_s, before);
     const size_t reps = std::min<size_t>(p.strokes_s.size(), 20);
     for (size_t k = 0; k < reps; ++k) {
       const double sk = p.strokes_s[k];
@@ -381,9 +380,9 @@ glm::vec3 BodyFrame::headMotion(double t) const {
         key(0.5 * (sk + p.strokes_s[k + 1]), -0.1f * a);
       }
     }
-    const float after = hold ? a : 0.1f * a;
+    const float after = hold ? a : oscillate ? 0.0f : 0.1f * a;
     key(s.stroke_end_s, after);
-    key(s.relax_s, hold ? a : 0.05f * a);
+    key(s.relax_s, hold ? a : oscillate ? 0.0f : 0.05f * a);
     key(s.end_s, 0.0f);
     auto valueAt = [&](double time) {
       if (time <= kt[0]) return kv[0];
