@@ -30,6 +30,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 # Warnings are per target (ACL's habit), never global: third-party headers stay quiet.
 function(anima_warnings target)
@@ -94,7 +95,8 @@ anima_link(anima_realizer PUBLIC anima_scheduler anima_body anima_face anima_cha
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})
-target_link_libraries(anima PRIVATE anima_realizer nlohmann_json::nlohmann_json)
+target_link_libraries(anima PRIVATE anima_realizer nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(anima PRIVATE ANIMA_VERSION="${PROJECT_VERSION}")
 anima_warnings(anima)
 
 if(ANIMA_BENCH)

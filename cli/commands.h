@@ -1,17 +1,20 @@
 #pragma once
-// Subcommands of the `anima` tool. Each takes the arguments after the subcommand name and
-// returns the exit status (0 ok, 1 input had errors, 2 usage error). Output to stdout/stderr.
+// Subcommands of the `anima` tool (DESIGN.md, CLI). Each file cli/<name>_command.cpp registers
+// one subcommand, its options and its --help with one add*Command function; main.cpp calls them.
+// The subcommand's callback runs it and stores its exit status in exit_status (0 ok, 1 the input
+// had errors, 2 usage error), which must outlive the parse. Output goes to stdout/stderr.
 
-#include <string>
-#include <vector>
+namespace CLI {
+class App;
+}
 
 namespace anima::cli {
 
-int runCheck(const std::vector<std::string>& args);
-int runSchedule(const std::vector<std::string>& args);
-int runPerform(const std::vector<std::string>& args);
-int runLexicon(const std::vector<std::string>& args);
-// `anima character CHAR.glb [--json]`, `anima character --default -o F.glb` (cli/character_command.cpp)
-int runCharacter(const std::vector<std::string>& args);
+void addCheckCommand(CLI::App& app, int& exit_status);
+void addScheduleCommand(CLI::App& app, int& exit_status);
+void addPerformCommand(CLI::App& app, int& exit_status);
+void addLexiconCommand(CLI::App& app, int& exit_status);
+// Forwards to anima::character::runCharacterCommand, which parses its own arguments.
+void addCharacterCommand(CLI::App& app, int& exit_status);
 
 }  // namespace anima::cli

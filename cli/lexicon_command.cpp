@@ -1,7 +1,9 @@
 // `anima lexicon`: every behaviour type with its sync points, every lexeme with its phase
 // durations, every scene target, and every element, attribute and method the readers know.
+#include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -27,17 +29,7 @@ const char* phaseName(const scheduler::LexiconEntry& e, int i) {
   return "duration";
 }
 
-}  // namespace
-
-int runLexicon(const std::vector<std::string>& args) {
-  bool json = false;
-  for (const auto& a : args) {
-    if (a == "--json") json = true;
-    else {
-      std::cerr << "anima lexicon: unknown argument '" << a << "'\n";
-      return 2;
-    }
-  }
+int lexicon(bool json) {
   nlohmann::ordered_json root;
   root["anima"] = "lexicon/1";
   auto& types = root["types"] = nlohmann::ordered_json::array();
@@ -92,6 +84,15 @@ int runLexicon(const std::vector<std::string>& args) {
     std::cout << "  " << std::setw(7) << v.language << std::setw(10) << v.kind << std::setw(24) << v.name << " -> "
               << v.maps_to << (v.notes.empty() ? "" : "  (") << v.notes << (v.notes.empty() ? "" : ")") << '\n';
   return 0;
+}
+
+}  // namespace
+
+void addLexiconCommand(CLI::App& app, int& exit_status) {
+  auto json = std::make_shared<bool>(false);
+  CLI::App* command = app.add_subcommand("lexicon", "every behaviour, lexeme and default the realizer knows");
+  command->add_flag("--json", *json, "the same as one JSON document");
+  command->callback([json, &exit_status] { exit_status = lexicon(*json); });
 }
 
 }  // namespace anima::cli

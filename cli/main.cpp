@@ -1,8 +1,9 @@
-// The `anima` tool: subcommands of DESIGN.md (CLI).
-#include <cstring>
+// The `anima` tool: subcommands of DESIGN.md (CLI), parsed with CLI11. Each subcommand adds
+// itself from its own file (cli/commands.h); this file only assembles them and maps errors.
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <string>
-#include <vector>
 
 #include "cli/commands.h"
 
@@ -17,6 +18,15 @@ constexpr const char* kUsage =
     "  lexicon [--json]                    every behaviour, lexeme and default the realizer knows\n"
     "schedule and perform also take --scene F.json and --event NAME=VALUE@T (repeatable).\n";
 
+// The top level keeps its one-screen summary; subcommands get CLI11's generated help.
+class Formatter : public CLI::Formatter {
+ public:
+  std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
+    if (app->get_parent() == nullptr) return kUsage;
+    return CLI::Formatter::make_help(app, std::move(name), mode);
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -25,17 +35,25 @@ int main(int argc, char** argv) {
     std::cerr << kUsage;
     return 2;
   }
-  std::string command = argv[1];
-  std::vector<std::string> args(argv + 2, argv + argc);
-  if (command == "check") return anima::cli::runCheck(args);
-  if (command == "schedule") return anima::cli::runSchedule(args);
-  if (command == "perform") return anima::cli::runPerform(args);
-  if (command == "lexicon") return anima::cli::runLexicon(args);
-  if (command == "character") return anima::cli::runCharacter(args);
-  if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kUsage;
-    return 0;
+  CLI::App app("Anima: a behaviour-markup realizer", "anima");
+  app.formatter(std::make_shared<Formatter>());
+  app.set_version_flag("--version", "anima " ANIMA_VERSION);
+  int exit_status = 0;
+  anima::cli::addCheckCommand(app, exit_status);
+  anima::cli::addScheduleCommand(app, exit_status);
+  anima::cli::addPerformCommand(app, exit_status);
+  anima::cli::addCharacterCommand(app, exit_status);
+  anima::cli::addLexiconCommand(app, exit_status);
+  app.add_subcommand("help", "")->group("")->callback([] { std::cout << kUsage; });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version arrive here as successes; every other parse error is a usage error.
+    return app.exit(e) == 0 ? 0 : 2;
   }
-  std::cerr << "anima: unknown command '" << command << "'\n" << kUsage;
-  return 2;
+  if (app.get_subcommands().empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  return exit_status;
 }

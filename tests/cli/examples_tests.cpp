@@ -1,4 +1,7 @@
 // The bundled examples schedule as the seed lecture describes them.
+#include <algorithm>
+#include <cctype>
+
 #include "cli/harness.h"
 
 using anima::test::at;
@@ -53,6 +56,53 @@ TEST_CASE("usage errors exit 2, unreadable files exit 1 with a diagnostic and a 
   CHECK(r.status == 1);
   CHECK(r.err.find("no_such_file.bml:1:1: error:") != std::string::npos);
   CHECK(r.out.find("type=\"PARSING_FAILURE\"") != std::string::npos);
+}
+
+TEST_CASE("every subcommand answers --help with its options on stdout, exit 0") {
+  for (const char* command : {"check", "schedule", "perform"}) {
+    auto r = anima::test::runAnima(std::string(command) + " --help");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("--scene") != std::string::npos);
+    CHECK(r.out.find("--event") != std::string::npos);
+    CHECK(r.out.find("FILE[@T]") != std::string::npos);
+  }
+  CHECK(anima::test::runAnima("perform --help").out.find("--realtime") != std::string::npos);
+  CHECK(anima::test::runAnima("lexicon --help").out.find("--json") != std::string::npos);
+  CHECK(anima::test::runAnima("character --help").out.find("--default") != std::string::npos);
+  auto top = anima::test::runAnima("--help");
+  CHECK(top.status == 0);
+  CHECK(top.out.find("usage: anima <command>") == 0);
+}
+
+TEST_CASE("--version prints the project version, exit 0") {
+  auto r = anima::test::runAnima("--version");
+  CHECK(r.status == 0);
+  REQUIRE(r.out.size() > 7);
+  CHECK(r.out.rfind("anima ", 0) == 0);
+  CHECK(std::isdigit(static_cast<unsigned char>(r.out[6])));
+  CHECK(std::count(r.out.begin(), r.out.end(), '.') == 2);
+  CHECK(r.out.back() == '\n');
+}
+
+TEST_CASE("usage errors of the option parser exit 2 with a message on stderr and nothing on stdout") {
+  for (const char* args : {"bogus", "schedule --event", "schedule --event noequals x.bml", "perform --event a=b@-1 x.bml",
+                           "check --realtime x.bml", "lexicon extra", "schedule --json x.bml"}) {
+    CAPTURE(args);
+    auto r = anima::test::runAnima(args);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(!r.err.empty());
+  }
+}
+
+TEST_CASE("--event works before the files and after them, and --scene may be repeated (the last wins)") {
+  auto before = anima::test::runAnima("perform --event kbd=F2_up@0 examples/seed_fml.fml", ANIMA_SOURCE_DIR);
+  auto after = anima::test::runAnima("perform examples/seed_fml.fml --event kbd=F2_up@0", ANIMA_SOURCE_DIR);
+  CHECK(before.status == 0);
+  CHECK(before.out == after.out);
+  auto twice = anima::test::runAnima(
+      "schedule --scene no_such.json --scene examples/seed_lecture.scene.json examples/seed_lecture.bml", ANIMA_SOURCE_DIR);
+  CHECK(twice.status == 0);
 }
 
 TEST_CASE("stdin is read with -") {

@@ -1,0 +1,126 @@
+#include "cli/options.h"
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace anima::cli {
+namespace {
+
+std::optional<double> parseTime(std::string_view s) {
+  if (s.empty()) return std::nullopt;
+  double v = 0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v) || v < 0) return std::nullopt;
+  return v;
+}
+
+Submission parseSubmission(const std::string& arg) {
+  Submission s{arg, 0.0};
+  size_t at = arg.rfind('@');
+  if (at != std::string::npos && at + 1 < arg.size()) {
+    if (auto t = parseTime(std::string_view(arg).substr(at + 1))) {
+      s.path = arg.substr(0, at);
+      s.time_s = *t;
+    }
+  }
+  return s;
+}
+
+markup::ExternalEvent parseEvent(const std::string& v) {
+  size_t eq = v.find('='), at = v.rfind('@');
+  if (eq == std::string::npos || eq == 0) throw CLI::ValidationError("--event wants NAME=VALUE@T, got '" + v + "'");
+  markup::ExternalEvent ev;
+  ev.name = v.substr(0, eq);
+  if (at != std::string::npos && at > eq) {
+    auto t = parseTime(std::string_view(v).substr(at + 1));
+    if (!t) throw CLI::ValidationError("--event time must be a non-negative number of seconds in '" + v + "'");
+    ev.time_s = *t;
+    ev.value = v.substr(eq + 1, at - eq - 1);
+  } else {
+    ev.value = v.substr(eq + 1);
+  }
+  return ev;
+}
+
+}  // namespace
+
+void addTimedFiles(CLI::App& command, std::vector<Submission>& out) {
+  command
+      .add_option_function<std::vector<std::string>>(
+          "FILE[@T]",
+          [&out](const std::vector<std::string>& args) {
+            for (const auto& a : args) out.push_back(parseSubmission(a));
+          },
+          "markup file, or - for standard input; @T submits it at T seconds of the realizer clock")
+      ->required();
+}
+
+void addSceneOption(CLI::App& command, std::optional<std::string>& out) {
+  command
+      .add_option_function<std::string>(
+          "--scene", [&out](const std::string& path) { out = path; }, "named targets {\"targets\":{\"name\":[x,y,z]}}")
+      ->type_name("F.json")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+void addEventOption(CLI::App& command, std::vector<markup::ExternalEvent>& out) {
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--event",
+          [&out](const std::vector<std::string>& values) {
+            for (const auto& v : values) out.push_back(parseEvent(v));
+          },
+          "an FML/MPML event at T seconds (repeatable)")
+      ->type_name("NAME=VALUE@T")
+      ->allow_extra_args(false);
+}
+
+void addRunOptions(CLI::App& command, RunOptions& out) {
+  addSceneOption(command, out.scene_path);
+  addEventOption(command, out.events);
+  addTimedFiles(command, out.files);
+}
+
+std::optional<std::string> readFile(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    return ss.str();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return std::nullopt;
+  return data;
+}
+
+std::optional<scheduler::Scene> loadScene(const std::optional<std::string>& path) {
+  scheduler::Scene scene = scheduler::defaultScene();
+  if (!path) return scene;
+  auto text = readFile(*path);
+  if (!text) {
+    std::cerr << *path << ":1:1: error: cannot read scene file [IO_ERROR]\n";
+    return std::nullopt;
+  }
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("targets") || !j["targets"].is_object()) {
+    std::cerr << *path << ":1:1: error: a scene is {\"targets\":{\"name\":[x,y,z],...}} [SCENE_INVALID]\n";
+    return std::nullopt;
+  }
+  for (const auto& [name, v] : j["targets"].items()) {
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number()) {
+      std::cerr << *path << ":1:1: error: target '" << name << "' must be [x,y,z] in metres [SCENE_INVALID]\n";
+      return std::nullopt;
+    }
+    scene.targets[name] = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  }
+  return scene;
+}
+
+}  // namespace anima::cli
