@@ -1,5 +1,7 @@
 // `anima realize`: plans in, an animated GLB (and timeline, BVH, feedback) out.
+#include <CLI/CLI.hpp>
 #include <algorithm>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,8 +14,8 @@
 #include "character/default_character.h"
 #include "character/gltf_reader.h"
 #include "character/gltf_writer.h"
-#include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/run_session.h"
 #include "realizer/outputs/timeline.h"
 #include "realizer/realize.h"
 #include "realizer/session.h"
@@ -22,11 +24,11 @@ namespace anima::cli {
 namespace {
 
 struct RealizeArgs {
-  RunArgs run;
+  RunOptions run;
   std::string character_path;  // empty: the default character
   std::string out_path;
   double fps = 30.0;
-  std::string timeline_path, bvh_path, feedback_path, lexicon_path;
+  std::string timeline_path, bvh_path, feedback_path, lexicon_path, wav_path;
   bool idle = true;
   uint64_t seed = 1;
 };
@@ -74,19 +76,12 @@ int realizeMain(const RealizeArgs& a) {
     ch = &loaded;
   }
 
-  realizer::SessionOptions options;
-  options.scene = *scene;
-  options.events = a.run.events;
-  realizer::Session session(std::move(options));
-  std::vector<Submission> files = a.run.files;
-  std::stable_sort(files.begin(), files.end(), [](const Submission& x, const Submission& y) { return x.time_s < y.time_s; });
-  for (const auto& f : files) {
-    const std::string base = f.path == "-" ? std::string(".") : std::filesystem::path(f.path).parent_path().string();
-    auto bytes = readFile(f.path);
-    if (!bytes) session.submitUnreadable(f.path, f.time_s);
-    else session.submit(*bytes, f.path, base, f.time_s);
-  }
-  for (const auto& issue : session.issues()) std::cerr << markup::formatDiagnostic(issue.diagnostic) << '\n';
+  auto run_session = runSession(a.run);
+  if (!run_session) return 1;
+  realizer::Session& session = *run_session;
+  printDiagnostics(session);
+  if (!a.wav_path.empty())
+    std::cerr << "anima: no speech audio yet (speech timing comes from the text model); " << a.wav_path << " not written\n";
 
   realizer::RealizeOptions ropt;
   ropt.fps = a.fps;
@@ -153,60 +148,23 @@ int realizeMain(const RealizeArgs& a) {
   return errors ? 1 : 0;
 }
 
-std::optional<double> number(const std::string& s) {
-  try {
-    size_t used = 0;
-    double v = std::stod(s, &used);
-    if (used != s.size()) return std::nullopt;
-    return v;
-  } catch (...) {
-    return std::nullopt;
-  }
-}
-
 }  // namespace
 
-int runRealize(const std::vector<std::string>& argv) {
-  RealizeArgs a;
-  std::vector<std::string> rest;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& s = argv[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= argv.size()) return false;
-      into = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (s == "-c" || s == "--character") {
-      if (!value(a.character_path)) return std::cerr << "anima: " << s << " needs a value\n", 2;
-    } else if (s == "-o") {
-      if (!value(a.out_path)) return std::cerr << "anima: -o needs a value\n", 2;
-    } else if (s == "--timeline") {
-      if (!value(a.timeline_path)) return std::cerr << "anima: --timeline needs a value\n", 2;
-    } else if (s == "--bvh") {
-      if (!value(a.bvh_path)) return std::cerr << "anima: --bvh needs a value\n", 2;
-    } else if (s == "--feedback") {
-      if (!value(a.feedback_path)) return std::cerr << "anima: --feedback needs a value\n", 2;
-    } else if (s == "--lexicon") {
-      if (!value(a.lexicon_path)) return std::cerr << "anima: --lexicon needs a value\n", 2;
-    } else if (s == "--fps") {
-      auto n = value(v) ? number(v) : std::nullopt;
-      if (!n || *n < 1 || *n > 240) return std::cerr << "anima: --fps wants a number from 1 to 240\n", 2;
-      a.fps = *n;
-    } else if (s == "--seed") {
-      auto n = value(v) ? number(v) : std::nullopt;
-      if (!n || *n < 0 || *n != static_cast<double>(static_cast<uint64_t>(*n))) return std::cerr << "anima: --seed wants a non-negative integer\n", 2;
-      a.seed = static_cast<uint64_t>(*n);
-    } else if (s == "--no-idle") {
-      a.idle = false;
-    } else {
-      rest.push_back(s);
-    }
-  }
-  auto run = parseRunArgs(rest, true, {});
-  if (!run) return 2;
-  a.run = std::move(*run);
-  return realizeMain(a);
+void addRealizeCommand(CLI::App& app, int& exit_status) {
+  auto a = std::make_shared<RealizeArgs>();
+  CLI::App* command = app.add_subcommand("realize", "an animated GLB of the character doing what the markup says");
+  addRunOptions(*command, a->run);
+  command->add_option("-c,--character", a->character_path, "the character (glTF/VRM); the embedded default without it");
+  command->add_option("-o,--output", a->out_path, "the GLB to write (default: the first input with .glb)");
+  command->add_option("--fps", a->fps, "frames per second of the animation")->check(CLI::Range(1.0, 240.0));
+  command->add_option("--timeline", a->timeline_path, "also write the timeline JSON here");
+  command->add_option("--bvh", a->bvh_path, "also write the skeleton motion as BVH here");
+  command->add_option("--feedback", a->feedback_path, "also write the BML feedback lines here");
+  command->add_option("--wav", a->wav_path, "the speech audio (once a voice is built)");
+  command->add_option("--lexicon", a->lexicon_path, "the user's gestures (JSON, the format of realizer/data/gestures.json), over the built-in ones");
+  command->add_option("--seed", a->seed, "the idle layer's pseudo-random choices (default 1)");
+  command->add_flag("--no-idle", [a](std::int64_t) { a->idle = false; }, "no breathing, saccades, drift or weight shift");
+  command->callback([a, &exit_status] { exit_status = realizeMain(*a); });
 }
 
 }  // namespace anima::cli
