@@ -6,15 +6,17 @@
 // Choices made here, with reasons:
 //   c = 1, and tau measured from a core around the centre (half the segment less 40 ms), so a long
 //     vowel holds its shape instead of fading inside itself;
-//   rates 10/s before and 14/s after a vowel (anticipation is wider, AsapRealizer's vowel rates
-//     -0.2/0.05 point the same way, realization.md §1d), 16/s for consonants; at most 16/s keeps
-//     the change between 30 Hz frames under 0.3;
-//   a small constant rest dominance r joins the denominator, so weights fall to 0 away from speech
-//     instead of staying normalised at 1; each D is also tapered to exactly 0 at 0.2 s outside the
-//     segment, so the mouth is shut 0.2 s after the speech ends;
+//   rates 12/s before and 16/s after a vowel (anticipation is wider, AsapRealizer's vowel rates
+//     -0.2/0.05 point the same way, realization.md §1d), 18/s for consonants; a share between
+//     two segments changes at most (theta_1 + theta_2) / 4 per second, which keeps the change
+//     between 30 Hz frames near 0.3;
+//   the mean is faded in and out by the keys' reach: each D is tapered (smoothstep) to exactly 0
+//     at 0.2 s outside its segment, and the result is scaled by the largest taper, so the mouth
+//     leaves and returns to rest smoothly and is shut 0.2 s after the speech ends;
 //   lip closure is its own parameter with its own magnitudes (Cohen & Massaro give each parameter
-//     its own dominance): PP 8, FF 4, everything else 1, so a bilabial wins the lips at its centre
-//     over the neighbouring vowels and the jaw closes with it.
+//     its own dominance): magnitude PP 4, FF 2.5, everything else 1, rate 22/s, so a bilabial wins
+//     the lips at its centre over the neighbouring vowels, and the jaw closes with it
+//     (jawOpen is scaled by 1 - closure^2), yet leaves the vowel between two bilabials open.
 #include "face/coarticulation.h"
 
 #include <algorithm>
@@ -32,6 +34,7 @@ struct VisemeTarget {
   float alpha_closure;  // dominance magnitude for lip closure
   float theta_before;   // 1/s, t before the centre
   float theta_after;    // 1/s, t after the centre
+  float theta_closure;  // 1/s, both sides, for lip closure
   float jaw_open;
   float mouth_close;
   float mouth_funnel;
@@ -41,31 +44,35 @@ struct VisemeTarget {
 
 // Order of Viseme: sil PP FF TH DD kk CH SS nn RR aa E ih oh ou.
 constexpr std::array<VisemeTarget, kVisemeCount> kTargets = {{
-    {1.0f, 1.0f, 14.0f, 14.0f, 0.00f, 0.0f, 0.0f, 0.0f, 0.0f},  // sil
-    {1.2f, 8.0f, 16.0f, 16.0f, 0.00f, 0.9f, 0.0f, 0.0f, 1.0f},  // PP
-    {1.0f, 4.0f, 16.0f, 16.0f, 0.05f, 0.4f, 0.0f, 0.0f, 0.6f},  // FF
-    {0.8f, 1.0f, 16.0f, 16.0f, 0.12f, 0.0f, 0.0f, 0.0f, 0.0f},  // TH
-    {0.8f, 1.0f, 16.0f, 16.0f, 0.12f, 0.0f, 0.0f, 0.0f, 0.0f},  // DD
-    {0.8f, 1.0f, 16.0f, 16.0f, 0.15f, 0.0f, 0.0f, 0.0f, 0.0f},  // kk
-    {0.9f, 1.0f, 16.0f, 16.0f, 0.10f, 0.0f, 0.5f, 0.2f, 0.0f},  // CH
-    {0.8f, 1.0f, 16.0f, 16.0f, 0.05f, 0.0f, 0.0f, 0.0f, 0.0f},  // SS
-    {0.8f, 1.0f, 16.0f, 16.0f, 0.10f, 0.0f, 0.0f, 0.0f, 0.0f},  // nn
-    {0.8f, 1.0f, 16.0f, 16.0f, 0.12f, 0.0f, 0.3f, 0.2f, 0.0f},  // RR
-    {1.0f, 1.0f, 10.0f, 14.0f, 0.70f, 0.0f, 0.0f, 0.0f, 0.0f},  // aa
-    {1.0f, 1.0f, 10.0f, 14.0f, 0.40f, 0.0f, 0.0f, 0.0f, 0.0f},  // E
-    {1.0f, 1.0f, 10.0f, 14.0f, 0.25f, 0.0f, 0.0f, 0.0f, 0.0f},  // ih
-    {1.0f, 1.0f, 10.0f, 14.0f, 0.45f, 0.0f, 0.6f, 0.2f, 0.0f},  // oh
-    {1.0f, 1.0f, 10.0f, 14.0f, 0.20f, 0.0f, 0.3f, 0.7f, 0.0f},  // ou
+    {1.0f, 1.0f, 14.0f, 14.0f, 14.0f, 0.00f, 0.0f, 0.0f, 0.0f, 0.0f},  // sil
+    {1.5f, 4.0f, 18.0f, 18.0f, 22.0f, 0.00f, 0.9f, 0.0f, 0.0f, 1.0f},  // PP
+    {1.3f, 2.5f, 18.0f, 18.0f, 22.0f, 0.04f, 0.4f, 0.0f, 0.0f, 0.6f},  // FF
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.08f, 0.0f, 0.0f, 0.0f, 0.0f},  // TH
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.08f, 0.0f, 0.0f, 0.0f, 0.0f},  // DD
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.10f, 0.0f, 0.0f, 0.0f, 0.0f},  // kk
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.06f, 0.0f, 0.5f, 0.2f, 0.0f},  // CH
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.03f, 0.0f, 0.0f, 0.0f, 0.0f},  // SS
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.06f, 0.0f, 0.0f, 0.0f, 0.0f},  // nn
+    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.08f, 0.0f, 0.3f, 0.2f, 0.0f},  // RR
+    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.70f, 0.0f, 0.0f, 0.0f, 0.0f},  // aa
+    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.45f, 0.0f, 0.0f, 0.0f, 0.0f},  // E
+    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.30f, 0.0f, 0.0f, 0.0f, 0.0f},  // ih
+    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.50f, 0.0f, 0.6f, 0.2f, 0.0f},  // oh
+    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.15f, 0.0f, 0.3f, 0.7f, 0.0f},  // ou
 }};
 
-constexpr float kRest = 0.02f;          // rest dominance
-constexpr double kCore_s = 0.04;        // tau is measured from centre +- (half length - kCore_s)
+constexpr double kCore_s = 0.04;  // tau is measured from centre +- (half length - kCore_s)
 
-// Unscaled dominance of key k at t (the a_k factor is applied by the caller).
-inline float dominance(const VisemeKey& k, const VisemeTarget& target, double t) {
+struct Dominance {
+  float shape;    // without the a_k factor
+  float closure;
+  float gate;     // the taper alone: how much this key is inside its reach
+};
+
+inline Dominance dominance(const VisemeKey& k, const VisemeTarget& target, double t) {
   const double lo = k.start_s - kCoarticulationLead_s;
   const double hi = k.end_s + kCoarticulationLag_s;
-  if (t <= lo || t >= hi) return 0.0f;
+  if (t <= lo || t >= hi) return {0.0f, 0.0f, 0.0f};
   const double centre = 0.5 * (k.start_s + k.end_s);
   const double core = std::max(0.0, 0.5 * (k.end_s - k.start_s) - kCore_s);
   const double d = t - centre;
@@ -74,7 +81,8 @@ inline float dominance(const VisemeKey& k, const VisemeTarget& target, double t)
   float taper = 1.0f;
   if (t < k.start_s) taper = smooth01((t - lo) / kCoarticulationLead_s);
   else if (t > k.end_s) taper = 1.0f - smooth01((t - k.end_s) / kCoarticulationLag_s);
-  return static_cast<float>(std::exp(-theta * tau)) * taper;
+  return {static_cast<float>(std::exp(-theta * tau)) * taper,
+          static_cast<float>(std::exp(-target.theta_closure * tau)) * taper, taper};
 }
 
 }  // namespace
@@ -101,16 +109,17 @@ bool VisemeJob::run() const {
   }
 
   std::array<float, kVisemeCount> viseme{};
-  float sum = 0.0f, sum_closure = 0.0f;
+  float sum = 0.0f, sum_closure = 0.0f, gate = 0.0f;
   float jaw = 0.0f, funnel = 0.0f, pucker = 0.0f, close = 0.0f, closure = 0.0f;
   for (std::size_t i = first; i < n && keys[i].start_s - kCoarticulationLead_s < t; ++i) {
     const VisemeKey& k = keys[i];
     const VisemeTarget& target = kTargets[index(k.viseme)];
-    const float d = dominance(k, target, t);
-    if (d <= 0.0f) continue;
-    const float da = d * target.alpha;
-    const float dc = d * target.alpha_closure;
+    const Dominance d = dominance(k, target, t);
+    if (d.gate <= 0.0f) continue;
+    const float da = d.shape * target.alpha;
+    const float dc = d.closure * target.alpha_closure;
     const float w = k.weight01;
+    gate = std::max(gate, d.gate);
     sum += da;
     sum_closure += dc;
     viseme[index(k.viseme)] += da * w;
@@ -121,15 +130,17 @@ bool VisemeJob::run() const {
     closure += dc * w * target.closure;
   }
 
-  const float inv = 1.0f / (sum + kRest);
-  const float inv_closure = 1.0f / (sum_closure + kRest);
+  // Dominance-weighted means (Cohen & Massaro), faded in and out by the keys' reach.
+  const float inv = sum > 1e-20f ? gate / sum : 0.0f;
+  const float inv_closure = sum_closure > 1e-20f ? gate / sum_closure : 0.0f;
   for (std::size_t v = 0; v < kVisemeCount; ++v) out->viseme[v] = viseme[v] * inv;
   const float shut = closure * inv_closure;
-  (*out)[Arkit::jawOpen] = jaw * inv * (1.0f - shut);
+  const float open = 1.0f - shut * shut;
+  (*out)[Arkit::jawOpen] = jaw * inv * open;
   (*out)[Arkit::mouthClose] = close * inv_closure;
-  (*out)[Arkit::mouthFunnel] = funnel * inv * (1.0f - shut);
+  (*out)[Arkit::mouthFunnel] = funnel * inv * open;
   (*out)[Arkit::mouthPucker] = pucker * inv;
-  if (out_activity01) *out_activity01 = sum * inv;
+  if (out_activity01) *out_activity01 = gate;
   return true;
 }
 

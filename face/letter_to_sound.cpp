@@ -36,17 +36,17 @@ constexpr Rule kA[] = {
 };
 constexpr Rule kB[] = {
     {" ", "BE", "^#", "b ih"}, {"", "BEING", "", "b iy ih ng"}, {" ", "BOTH", " ", "b ow th"},
-    {" ", "BUS", "#", "b ih z"}, {"", "BUIL", "", "b ih l"}, {"", "B", "", "b"},
+    {" ", "BUS", "#", "b ih z"}, {"", "BUIL", "", "b ih l"}, {"", "BB", "", "b"}, {"", "B", "", "b"},
 };
 constexpr Rule kC[] = {
     {" ", "CH", "^", "k"}, {"^E", "CH", "", "k"}, {"", "CH", "", "ch"}, {" S", "CI", "#", "s ay"},
     {"", "CI", "A", "sh"}, {"", "CI", "O", "sh"}, {"", "CI", "EN", "sh"}, {"", "C", "+", "s"},
-    {"", "CK", "", "k"}, {"", "COM", "%", "k ah m"}, {"", "C", "", "k"},
+    {"", "CK", "", "k"}, {"", "COM", "%", "k ah m"}, {"", "CC", "+", "k s"}, {"", "CC", "", "k"}, {"", "C", "", "k"},
 };
 constexpr Rule kD[] = {
     {"#:", "DED", " ", "d ih d"}, {".E", "D", " ", "d"}, {"#:^E", "D", " ", "t"}, {" ", "DE", "^#", "d ih"},
     {" ", "DO", " ", "d uw"}, {" ", "DOES", "", "d ah z"}, {" ", "DOING", "", "d uw ih ng"},
-    {" ", "DOW", "", "d aw"}, {"", "DU", "A", "jh uw"}, {"", "D", "", "d"},
+    {" ", "DOW", "", "d aw"}, {"", "DU", "A", "jh uw"}, {"", "DD", "", "d"}, {"", "D", "", "d"},
 };
 constexpr Rule kE[] = {
     {"#:", "E", " ", ""}, {"'^:", "E", " ", ""}, {" :", "E", " ", "iy"}, {"#", "ED", " ", "d"},
@@ -59,7 +59,7 @@ constexpr Rule kE[] = {
     {"", "EA", "", "iy"}, {"", "EIGH", "", "ey"}, {"", "EI", "", "iy"}, {" ", "EYE", "", "ay"},
     {"", "EY", "", "iy"}, {"", "EU", "", "y uw"}, {"", "E", "", "eh"},
 };
-constexpr Rule kF[] = {{"", "FUL", "", "f uh l"}, {"", "F", "", "f"}};
+constexpr Rule kF[] = {{"", "FUL", "", "f uh l"}, {"", "FF", "", "f"}, {"", "F", "", "f"}};
 constexpr Rule kG[] = {
     {"", "GIV", "", "g ih v"}, {" ", "G", "I^", "g"}, {"", "GE", "T", "g eh"}, {"SU", "GGES", "", "g jh eh s"},
     {"", "GG", "", "g"}, {" B#", "G", "", "g"}, {"", "G", "+", "jh"}, {"", "GREAT", "", "g r ey t"},
@@ -84,10 +84,10 @@ constexpr Rule kL[] = {
     {"", "LO", "C#", "l ow"}, {"L", "L", "", ""}, {"#:^", "L", "%", "ax l"}, {"", "LEAD", "", "l iy d"},
     {"", "L", "", "l"},
 };
-constexpr Rule kM[] = {{"", "MOV", "", "m uw v"}, {"", "M", "", "m"}};
+constexpr Rule kM[] = {{"", "MOV", "", "m uw v"}, {"", "MM", "", "m"}, {"", "M", "", "m"}};
 constexpr Rule kN[] = {
     {"E", "NG", "+", "n jh"}, {"", "NG", "R", "ng g"}, {"", "NG", "#", "ng g"}, {"", "NGL", "%", "ng g ax l"},
-    {"", "NG", "", "ng"}, {"", "NK", "", "ng k"}, {" ", "NOW", " ", "n aw"}, {"", "N", "", "n"},
+    {"", "NG", "", "ng"}, {"", "NK", "", "ng k"}, {" ", "NOW", " ", "n aw"}, {"", "NN", "", "n"}, {"", "N", "", "n"},
 };
 constexpr Rule kO[] = {
     {"", "OF", " ", "ax v"}, {"", "OROUGH", "", "er ow"}, {"#:", "OR", " ", "er"}, {"#:", "ORS", " ", "er z"},
@@ -101,12 +101,12 @@ constexpr Rule kO[] = {
     {"", "OA", "", "ow"}, {" ", "ONLY", "", "ow n l iy"}, {" ", "ONCE", "", "w ah n s"},
     {"", "ON'T", "", "ow n t"}, {"C", "O", "N", "aa"}, {"", "O", "NG", "ao"}, {" :^", "O", "N", "ah"},
     {"I", "ON", "", "ax n"}, {"#:", "ON", " ", "ax n"}, {"#^", "ON", "", "ax n"}, {"", "O", "ST ", "ow"},
-    {"", "OF", "^", "ao f"}, {"", "OTHER", "", "ah dh er"}, {"", "OSS", " ", "ao s"}, {"#:^", "OM", "", "ah m"},
+    {"", "OFF", "", "ao f"}, {"", "OF", "^", "ao f"}, {"", "OTHER", "", "ah dh er"}, {"", "OSS", " ", "ao s"}, {"#:^", "OM", "", "ah m"},
     {"", "O", "", "aa"},
 };
 constexpr Rule kP[] = {
     {"", "PH", "", "f"}, {"", "PEOP", "", "p iy p"}, {"", "POW", "", "p aw"}, {"", "PUT", " ", "p uh t"},
-    {"", "P", "", "p"},
+    {"", "PP", "", "p"}, {"", "P", "", "p"},
 };
 constexpr Rule kQ[] = {{"", "QUAR", "", "k w ao r"}, {"", "QU", "", "k w"}, {"", "Q", "", "k"}};
 constexpr Rule kR[] = {{" ", "RE", "^#", "r iy"}, {"", "R", "", "r"}};
@@ -126,7 +126,7 @@ constexpr Rule kT[] = {
     {"", "THOSE", "", "dh ow z"}, {"", "THOUGH", " ", "dh ow"}, {" ", "THUS", "", "dh ah s"},
     {"", "TH", "", "th"}, {"#:", "TED", " ", "t ih d"}, {"S", "TI", "#N", "ch"}, {"", "TI", "O", "sh"},
     {"", "TI", "A", "sh"}, {"", "TIEN", "", "sh ax n"}, {"", "TUR", "#", "ch er"}, {"", "TU", "A", "ch uw"},
-    {" ", "TWO", "", "t uw"}, {"", "T", "", "t"},
+    {" ", "TWO", "", "t uw"}, {"", "TT", "", "t"}, {"", "T", "", "t"},
 };
 constexpr Rule kU[] = {
     {" ", "UN", "I", "y uw n"}, {" ", "UN", "", "ah n"}, {" ", "UPON", "", "ax p ao n"}, {"@", "UR", "#", "uh r"},
@@ -146,7 +146,7 @@ constexpr Rule kY[] = {
     {"#:^", "Y", " ", "iy"}, {"#:^", "Y", "I", "iy"}, {" :", "Y", " ", "ay"}, {" :", "Y", "#", "ay"},
     {" :", "Y", "^+:#", "ih"}, {" :", "Y", "^#", "ay"}, {"", "Y", "", "ih"},
 };
-constexpr Rule kZ[] = {{"", "Z", "", "z"}};
+constexpr Rule kZ[] = {{"", "ZZ", "", "z"}, {"", "Z", "", "z"}};
 constexpr Rule kApostrophe[] = {{"", "'S", " ", "z"}, {"", "'", "", ""}};
 
 constexpr std::array<std::span<const Rule>, 26> kRules = {
