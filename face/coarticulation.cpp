@@ -81,8 +81,10 @@ inline Dominance dominance(const VisemeKey& k, const VisemeTarget& target, doubl
   float taper = 1.0f;
   if (t < k.start_s) taper = smooth01((t - lo) / kCoarticulationLead_s);
   else if (t > k.end_s) taper = 1.0f - smooth01((t - k.end_s) / kCoarticulationLag_s);
-  return {static_cast<float>(std::exp(-theta * tau)) * taper,
-          static_cast<float>(std::exp(-target.theta_closure * tau)) * taper, taper};
+  // Single precision is plenty for a weight and several times cheaper than double exp.
+  const float tau_f = static_cast<float>(tau);
+  return {std::exp(-static_cast<float>(theta) * tau_f) * taper, std::exp(-target.theta_closure * tau_f) * taper,
+          taper};
 }
 
 }  // namespace

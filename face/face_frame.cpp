@@ -4,6 +4,7 @@
 #include "face/face_frame.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "face/blinks.h"
@@ -82,8 +83,11 @@ bool FaceFrameJob::run() const {
   if (!validate()) return false;
 
   // Same-AU resolution: programs arrive earliest first, so each crossfades over the earlier ones.
+  // Slots are (AU, side) and FAP numbers; the masks list the touched ones, so only those are read.
   std::array<float, kAuSlots * 3> au{};
   std::array<float, kFapSlots> fap{};
+  std::array<std::uint64_t, (kAuSlots * 3 + 63) / 64> au_touched{};
+  std::array<std::uint64_t, (kFapSlots + 63) / 64> fap_touched{};
   for (const FaceProgram& p : programs) {
     const float env = p.persistent ? persistentEnvelope01(p.times, t_s) : envelope01(p.times, t_s);
     if (env <= 0.0f) continue;
@@ -91,23 +95,30 @@ bool FaceFrameJob::run() const {
     for (std::size_t k = 0; k < p.au_count; ++k) {
       const AuActivation& a = p.aus[k];
       if (isHeadAu(a.au)) continue;
-      float& slot = au[static_cast<std::size_t>(a.au) * 3 + static_cast<std::size_t>(a.side)];
-      slot = slot * (1.0f - env) + a.intensity01 * target;
+      const std::size_t s = static_cast<std::size_t>(a.au) * 3 + static_cast<std::size_t>(a.side);
+      au[s] = au[s] * (1.0f - env) + a.intensity01 * target;
+      au_touched[s / 64] |= std::uint64_t{1} << (s % 64);
     }
     if (p.fap > 0) {
-      float& slot = fap[static_cast<std::size_t>(p.fap)];
-      slot = slot * (1.0f - env) + static_cast<float>(p.fap_value) * target;
+      const std::size_t f = static_cast<std::size_t>(p.fap);
+      fap[f] = fap[f] * (1.0f - env) + static_cast<float>(p.fap_value) * target;
+      fap_touched[f / 64] |= std::uint64_t{1} << (f % 64);
     }
   }
 
   FaceWeights face{};
-  for (std::size_t s = 0; s < au.size(); ++s) {
-    if (au[s] == 0.0f) continue;
-    const AuActivation a{static_cast<std::uint8_t>(s / 3), static_cast<Side>(s % 3), 1.0f};
-    addAu(a, au[s], face);
+  for (std::size_t word = 0; word < au_touched.size(); ++word) {
+    for (std::uint64_t bits = au_touched[word]; bits != 0; bits &= bits - 1) {
+      const std::size_t s = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      addAu({static_cast<std::uint8_t>(s / 3), static_cast<Side>(s % 3), 1.0f}, au[s], face);
+    }
   }
-  for (std::size_t f = 1; f < fap.size(); ++f)
-    if (fap[f] != 0.0f) addFap(static_cast<int>(f), fap[f], 1.0f, face);
+  for (std::size_t word = 0; word < fap_touched.size(); ++word) {
+    for (std::uint64_t bits = fap_touched[word]; bits != 0; bits &= bits - 1) {
+      const std::size_t f = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      addFap(static_cast<int>(f), fap[f], 1.0f, face);
+    }
+  }
   eyelidsFollowPitch(eye_pitch_rad, face);
 
   FaceWeights speech{};
