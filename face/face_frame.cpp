@@ -88,8 +88,13 @@ bool FaceFrameJob::run() const {
   std::array<float, kFapSlots> fap{};
   std::array<std::uint64_t, (kAuSlots * 3 + 63) / 64> au_touched{};
   std::array<std::uint64_t, (kFapSlots + 63) / 64> fap_touched{};
-  for (const FaceProgram& p : programs) {
-    const float env = p.persistent ? persistentEnvelope01(p.times, t_s) : envelope01(p.times, t_s);
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    const FaceProgram& p = programs[i];
+    float env = p.persistent ? persistentEnvelope01(p.times, t_s) : envelope01(p.times, t_s);
+    // A later faceShift replaces this one as the rest face, all of it, as its attack goes on.
+    if (p.persistent)
+      for (std::size_t j = i + 1; j < programs.size() && env > 0.0f; ++j)
+        if (programs[j].persistent) env *= 1.0f - persistentEnvelope01(programs[j].times, t_s);
     if (env <= 0.0f) continue;
     const float target = p.amount01 * env;
     for (std::size_t k = 0; k < p.au_count; ++k) {

@@ -39,6 +39,9 @@ bool makeFaceProgram(const Expression& e, const FaceTimes& times, float amount01
 //    undefined (bml-1.0.md §2), so the later-starting program (then the higher order) wins that AU
 //    while it is active, crossfading by its own envelope: v = v_earlier * (1 - env) + amount *
 //    intensity * env. When it relaxes, the earlier one comes back smoothly. Same for one FAP.
+//  - A faceShift (persistent program) is the rest face: a later faceShift replaces an earlier one
+//    entirely (all its AUs, not only the shared ones), crossfading over its own attack; a NEUTRAL
+//    faceShift (no AUs) thus returns the face to rest.
 //  - Different AUs add on the ARKit channels (FACS actions are additive; a max would hide AU6's
 //    share of eyeSquint under AU7's), clamped to [0,1] at the end.
 //  - Speech overrides the mouth in proportion to its activity (VRM overrideMouth "blend"): channels

@@ -114,6 +114,23 @@ TEST_CASE("aFaceShiftHoldsAfterItsEnd") {
   CHECK(frame(shift, 60.0)[Arkit::mouthSmileLeft] > 0.7f);
 }
 
+TEST_CASE("aLaterFaceShiftReplacesTheWholeEarlierOne") {
+  const FaceProgram sad[] = {lexeme("JOY", {0.0, 0.5, 0.5, 0.5}, 1.0f, 0, true),
+                             lexeme("SAD", {2.0, 2.5, 2.5, 2.5}, 1.0f, 1, true)};
+  CHECK(frame(sad, 1.0)[Arkit::mouthSmileLeft] > 0.7f);
+  const FaceWeights later = frame(sad, 5.0);
+  CHECK(later[Arkit::mouthSmileLeft] == 0.0f);  // AU12 is not in SAD, and still goes
+  CHECK(later[Arkit::browInnerUp] > 0.5f);
+  const FaceProgram neutral[] = {lexeme("JOY", {0.0, 0.5, 0.5, 0.5}, 1.0f, 0, true),
+                                 lexeme("NEUTRAL", {2.0, 2.5, 2.5, 2.5}, 1.0f, 1, true)};
+  CHECK(frame(neutral, 2.25)[Arkit::mouthSmileLeft] > 0.2f);
+  for (float v : frame(neutral, 5.0).arkit) CHECK(v == 0.0f);
+  // A temporary faceLexeme does not end a faceShift.
+  const FaceProgram over[] = {lexeme("JOY", {0.0, 0.5, 0.5, 0.5}, 1.0f, 0, true),
+                              lexeme("RAISE_BROWS", {2.0, 2.2, 3.0, 3.2}, 1.0f, 1)};
+  CHECK(frame(over, 5.0)[Arkit::mouthSmileLeft] > 0.7f);
+}
+
 TEST_CASE("aSmileWhileTalkingStillOpensTheMouth") {
   const FaceProgram smile[] = {lexeme("RAISE_MOUTH_CORNERS", {0.0, 0.2, 4.0, 4.5}, 1.0f)};
   const double starts[] = {1.0, 1.4};
