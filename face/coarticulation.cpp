@@ -6,8 +6,9 @@
 // Choices made here, with reasons:
 //   c = 1, and tau measured from a core around the centre (half the segment less 40 ms), so a long
 //     vowel holds its shape instead of fading inside itself;
-//   rates 12/s before and 16/s after a vowel (anticipation is wider, AsapRealizer's vowel rates
-//     -0.2/0.05 point the same way, realization.md §1d), 18/s for consonants; a share between
+//   rates 14/s before and 18/s after a vowel (anticipation is wider, AsapRealizer's vowel rates
+//     -0.2/0.05 point the same way, realization.md §1d), 22/s for consonants (magnitude 1.6, so
+//     they win the mouth between vowels and each syllable opens and closes it); a share between
 //     two segments changes at most (theta_1 + theta_2) / 4 per second, which keeps the change
 //     between 30 Hz frames near 0.3;
 //   the mean is faded in and out by the keys' reach: each D is tapered (smoothstep) to exactly 0
@@ -47,18 +48,18 @@ constexpr std::array<VisemeTarget, kVisemeCount> kTargets = {{
     {1.0f, 1.0f, 14.0f, 14.0f, 14.0f, 0.00f, 0.0f, 0.0f, 0.0f, 0.0f},  // sil
     {1.5f, 4.0f, 18.0f, 18.0f, 22.0f, 0.00f, 0.9f, 0.0f, 0.0f, 1.0f},  // PP
     {1.3f, 2.5f, 18.0f, 18.0f, 22.0f, 0.04f, 0.4f, 0.0f, 0.0f, 0.6f},  // FF
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.08f, 0.0f, 0.0f, 0.0f, 0.0f},  // TH
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.08f, 0.0f, 0.0f, 0.0f, 0.0f},  // DD
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.10f, 0.0f, 0.0f, 0.0f, 0.0f},  // kk
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.06f, 0.0f, 0.5f, 0.2f, 0.0f},  // CH
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.03f, 0.0f, 0.0f, 0.0f, 0.0f},  // SS
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.06f, 0.0f, 0.0f, 0.0f, 0.0f},  // nn
-    {1.3f, 1.0f, 18.0f, 18.0f, 18.0f, 0.08f, 0.0f, 0.3f, 0.2f, 0.0f},  // RR
-    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.70f, 0.0f, 0.0f, 0.0f, 0.0f},  // aa
-    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.45f, 0.0f, 0.0f, 0.0f, 0.0f},  // E
-    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.30f, 0.0f, 0.0f, 0.0f, 0.0f},  // ih
-    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.50f, 0.0f, 0.6f, 0.2f, 0.0f},  // oh
-    {1.0f, 1.0f, 12.0f, 16.0f, 16.0f, 0.15f, 0.0f, 0.3f, 0.7f, 0.0f},  // ou
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.08f, 0.0f, 0.0f, 0.0f, 0.0f},  // TH
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.08f, 0.0f, 0.0f, 0.0f, 0.0f},  // DD
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.10f, 0.0f, 0.0f, 0.0f, 0.0f},  // kk
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.06f, 0.0f, 0.5f, 0.2f, 0.0f},  // CH
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.03f, 0.0f, 0.0f, 0.0f, 0.0f},  // SS
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.06f, 0.0f, 0.0f, 0.0f, 0.0f},  // nn
+    {1.6f, 1.0f, 22.0f, 22.0f, 18.0f, 0.08f, 0.0f, 0.3f, 0.2f, 0.0f},  // RR
+    {1.0f, 1.0f, 14.0f, 18.0f, 16.0f, 0.85f, 0.0f, 0.0f, 0.0f, 0.0f},  // aa
+    {1.0f, 1.0f, 14.0f, 18.0f, 16.0f, 0.55f, 0.0f, 0.0f, 0.0f, 0.0f},  // E
+    {1.0f, 1.0f, 14.0f, 18.0f, 16.0f, 0.38f, 0.0f, 0.0f, 0.0f, 0.0f},  // ih
+    {1.0f, 1.0f, 14.0f, 18.0f, 16.0f, 0.62f, 0.0f, 0.6f, 0.2f, 0.0f},  // oh
+    {1.0f, 1.0f, 14.0f, 18.0f, 16.0f, 0.22f, 0.0f, 0.3f, 0.7f, 0.0f},  // ou
 }};
 
 constexpr double kCore_s = 0.04;  // tau is measured from centre +- (half length - kCore_s)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "realizer/frame/body_frame.h"
+#include "face/blinks.h"
+#include "face/visemes.h"
+#include "realizer/frame/character_frame.h"
 
 namespace anima::realizer {
 
@@ -33,16 +35,43 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   const auto frames = static_cast<size_t>(std::floor(end_s * fps)) + 1;
   out.duration_s = static_cast<double>(frames - 1) / fps;
 
-  const character::Rig rig = character::buildRig(character);
   BodyOptions bopt;
   bopt.fps = fps;
   bopt.idle = options.idle;
   bopt.seed = options.seed;
-  BodyFrame body(rig, lexicon, bopt);
+  CharacterFrame cf(character, lexicon, bopt);
+  const character::Rig& rig = cf.rig();
   std::vector<Program> mine;
-  for (const Program& p : run.programs)
-    if (p.character == 0) mine.push_back(p);
-  body.setPrograms(std::move(mine));
+  std::vector<double> gaze_shifts;
+  for (const Program& p : run.programs) {
+    if (p.character != 0) continue;
+    mine.push_back(p);
+    if (p.kind == ProgramKind::Gaze || p.kind == ProgramKind::GazeShift) gaze_shifts.push_back(p.t.start_s);
+  }
+  FacePlan face;
+  for (const FaceItem& f : run.faces)
+    if (f.character == 0) face.programs.push_back(f.program);
+  std::vector<face::VisemeKey> keys;
+  for (const SpeechProgram& sp : run.speeches) {
+    if (sp.character != 0) continue;
+    keys.clear();
+    face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
+    for (const auto& k : keys) {
+      if (k.start_s >= sp.cut_s) break;
+      face::VisemeKey kk = k;
+      kk.end_s = std::min(kk.end_s, sp.cut_s);
+      face.visemes.push_back(kk);
+    }
+  }
+  std::stable_sort(face.visemes.begin(), face.visemes.end(), [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
+  // Overlapping speeches of one character: a later key starts no earlier than the previous ends.
+  for (size_t i = 1; i < face.visemes.size(); ++i)
+    face.visemes[i].start_s = std::max(face.visemes[i].start_s, face.visemes[i - 1].start_s);
+  for (const auto& k : face.visemes)
+    if (k.viseme != face::Viseme::sil) out.visemes.push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
+  std::sort(gaze_shifts.begin(), gaze_shifts.end());
+  if (options.idle) face::planBlinks(out.duration_s, options.seed, gaze_shifts, face.blinks);
+  cf.setPlan(std::move(mine), std::move(face));
 
   character::Animation& anim = out.animation;
   anim.fps = fps;
@@ -57,28 +86,36 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   anim.translation_joint = rig.joint(character::HumanBone::hips);
   anim.rotations.reserve(frames * anim.joints.size());
   if (anim.translation_joint >= 0) anim.translations.reserve(frames);
-  for (size_t m = 0; m < character.meshes.size(); ++m) {
-    const auto& mesh = character.meshes[m];
-    if (mesh.target_names.empty()) continue;
+  for (const auto& [mesh, first] : cf.meshOffsets()) {
     character::MeshWeightTrack track;
-    track.mesh = static_cast<int>(m);
-    track.weights.reserve(frames * mesh.target_names.size());
+    track.mesh = mesh;
+    track.weights.reserve(frames * character.meshes[static_cast<size_t>(mesh)].target_names.size());
     anim.morphs.push_back(std::move(track));
   }
 
   std::vector<body::Transform> local(rig.skeleton.rest_local.size());
   for (size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / fps;
-    body.frame(t);
-    character::toLocal(rig, body.pose(), local);
+    cf.frame(t);
+    character::toLocal(rig, cf.pose(), local);
     for (int j : anim.joints) anim.rotations.push_back(local[static_cast<size_t>(j)].rotation);
     if (anim.translation_joint >= 0) anim.translations.push_back(local[static_cast<size_t>(anim.translation_joint)].translation);
-    for (auto& track : anim.morphs) {
-      const auto& mesh = character.meshes[static_cast<size_t>(track.mesh)];
-      for (size_t k = 0; k < mesh.target_names.size(); ++k)
-        track.weights.push_back(k < mesh.default_weights.size() ? mesh.default_weights[k] : 0.0f);
+    const std::span<const float> weights = cf.morphWeights();
+    for (size_t m = 0; m < anim.morphs.size(); ++m) {
+      const uint32_t first = cf.meshOffsets()[m].second;
+      const size_t n = character.meshes[static_cast<size_t>(anim.morphs[m].mesh)].target_names.size();
+      anim.morphs[m].weights.insert(anim.morphs[m].weights.end(), weights.begin() + first, weights.begin() + first + static_cast<long>(n));
     }
     if (options.progress && (f % 64 == 0 || f + 1 == frames)) options.progress(static_cast<double>(f + 1) / static_cast<double>(frames), options.progress_user);
+  }
+  if (const auto missing = cf.missingChannels(); !missing.empty()) {
+    std::string names;
+    for (uint16_t c : missing) {
+      if (!names.empty()) names += ", ";
+      names += c < face::kArkitCount ? std::string(face::arkitName(c)) : std::string(face::visemeName(c - face::kArkitCount));
+    }
+    diagnostics.report(markup::Severity::Warning, markup::BmlWarning::None, "CHARACTER_LACKS_CHANNEL", "", {},
+                       "the character has no morph target or bone for " + names + "; skipped");
   }
   return out;
 }

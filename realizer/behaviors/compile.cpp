@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "face/fap.h"
+#include "face/visemes.h"
 #include "markup/behavior_types.h"
 #include "scheduler/speech_timing.h"
 
@@ -258,11 +260,56 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
         case BehaviorType::FaceLexeme:
         case BehaviorType::FaceFacs:
         case BehaviorType::Face:
-          p.kind = ProgramKind::Face;
+        case BehaviorType::FaceShift: {
+          p.kind = beh.type == BehaviorType::FaceShift ? ProgramKind::FaceShift : ProgramKind::Face;
+          FaceItem item;
+          item.character = p.character;
+          item.cut_s = p.cut_s;
+          const face::FaceTimes ft{p.t.start_s, p.t.ready_s, p.t.relax_s, p.t.end_s};
+          const bool persistent = beh.type == BehaviorType::FaceShift;
+          const auto amount = static_cast<float>(std::clamp(std::abs(beh.number("amount", 0.5)), 0.0, 1.0));
+          const auto face_order = static_cast<uint16_t>(std::min(p.order, 65535));
+          face::FaceProgram& fp = item.program;
+          if (beh.type == BehaviorType::FaceFacs) {
+            const int au = static_cast<int>(beh.number("au", 0));
+            if (!face::isClaimedAu(au)) {
+              warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "FACS AU " + std::to_string(au) + " is not on the face table; " + beh.id + " dropped");
+              continue;
+            }
+            const markup::Param* side = beh.param("side");
+            const std::string_view sd = side ? std::string_view(side->text) : std::string_view("BOTH");
+            fp.times = ft;
+            fp.amount01 = amount;
+            fp.persistent = false;
+            fp.order = face_order;
+            fp.aus[0] = {static_cast<uint8_t>(au), sd == "LEFT" ? face::Side::Left : sd == "RIGHT" ? face::Side::Right : face::Side::Both, 1.0f};
+            fp.au_count = 1;
+          } else if (const markup::Param* fap = beh.param("fap"); fap && beh.type == BehaviorType::Face) {
+            fp.times = ft;
+            fp.amount01 = 1.0f;
+            fp.order = face_order;
+            fp.fap = static_cast<int>(fap->number);
+            fp.fap_value = beh.number("value", 0.0);
+            if (!face::isMappedFap(fp.fap)) {
+              warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "MPEG-4 FAP " + fap->text + " moves nothing on the face; " + beh.id + " dropped");
+              continue;
+            }
+          } else {
+            const face::Expression* e = face::findExpression(beh.lexeme);
+            if (!e || !face::makeFaceProgram(*e, ft, amount, persistent, face_order, fp)) {
+              warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "no face expression \"" + beh.lexeme + "\"; " + beh.id + " dropped");
+              continue;
+            }
+          }
+          if (p.cut_s < kNever) {
+            // Interrupted: decay from the cut over 0.3 s.
+            fp.times.end_s = std::min(fp.times.end_s, p.cut_s + 0.3);
+            fp.times.relax_s = std::min(fp.times.relax_s, p.cut_s);
+            fp.times.attack_peak_s = std::min(fp.times.attack_peak_s, fp.times.relax_s);
+          }
+          run.faces.push_back(item);
           break;
-        case BehaviorType::FaceShift:
-          p.kind = ProgramKind::FaceShift;
-          break;
+        }
         case BehaviorType::Wait:
           continue;
       }

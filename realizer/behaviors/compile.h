@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "face/face_frame.h"
 #include "markup/diagnostics.h"
 #include "realizer/behaviors/gesture_lexicon.h"
 #include "realizer/behaviors/program.h"
@@ -24,10 +25,18 @@ struct SpeechProgram {
   std::vector<double> word_starts_s;  // one per whitespace-separated word, realizer clock
 };
 
+// A face behaviour (faceLexeme, faceFacs, faceShift, FML fap) compiled for face/.
+struct FaceItem {
+  int character = 0;
+  face::FaceProgram program;
+  double cut_s = kNever;
+};
+
 struct CompiledRun {
   std::vector<std::string> characters;  // ids in order of first appearance ("anima" when none is named)
   std::vector<Program> programs;        // every character's, plan order
   std::vector<SpeechProgram> speeches;
+  std::vector<FaceItem> faces;
   double end_s = 0.0;                   // when everything has ended (retractions included)
   int realized = 0;                     // behaviours that became programs
 };

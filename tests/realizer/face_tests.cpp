@@ -1,0 +1,158 @@
+// The face on realized documents: expressions in proportion to amount, envelopes on their sync
+// points, speech that opens and closes the mouth, blinks, and channels a character lacks.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "character/gltf_reader.h"
+#include "tests/realizer/harness.h"
+
+using namespace anima;
+using namespace anima::test;
+
+namespace {
+
+// Weight of a morph target at every frame (largest over the meshes that have it).
+std::vector<float> morph(const Sampled& s, const character::Character& ch, const std::string& name) {
+  const auto& a = s.realized.animation;
+  std::vector<float> out(a.frames, 0.0f);
+  for (const auto& track : a.morphs) {
+    const auto& names = ch.meshes[static_cast<size_t>(track.mesh)].target_names;
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) continue;
+    const size_t k = static_cast<size_t>(it - names.begin());
+    for (size_t f = 0; f < a.frames; ++f) out[f] = std::max(out[f], track.weights[f * names.size() + k]);
+  }
+  return out;
+}
+
+std::vector<float> morph(const Sampled& s, const std::string& name) { return morph(s, character::defaultCharacter(), name); }
+
+}  // namespace
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("aFullSmileHoldsAboveHalfBetweenAttackPeakAndRelaxAndFadesAfterItsEnd") {
+  realizer::RealizeOptions o;
+  o.idle = false;
+  const Sampled s = realizeDefault(bml(R"(<faceLexeme id="f1" lexeme="RAISE_MOUTH_CORNERS" amount="1" start="0.2" attackPeak="0.6" relax="2.0" end="2.4"/>)"), o);
+  const auto smile = morph(s, "mouthSmileLeft"), smile_r = morph(s, "mouthSmileRight");
+  for (size_t f = s.frameAt(0.6); f <= s.frameAt(2.0); ++f) {
+    CHECK(smile[f] > 0.5f);
+    CHECK(smile_r[f] > 0.5f);
+  }
+  CHECK(smile[s.frameAt(0.1)] < 0.02f);
+  for (size_t f = s.frameAt(2.45); f < s.frames(); ++f) CHECK(smile[f] < 0.02f);
+  // Continuous: no jump above 0.35 per frame.
+  for (size_t f = 1; f < s.frames(); ++f) CHECK(std::abs(smile[f] - smile[f - 1]) <= 0.35f);
+}
+
+TEST_CASE("amountScalesTheExpressionAndAu4LowersTheBrows") {
+  realizer::RealizeOptions o;
+  o.idle = false;
+  const std::string doc = R"(<faceLexeme id="f1" lexeme="RAISE_BROWS" amount="AMOUNT" start="0.2" attackPeak="0.5" relax="1.5" end="1.8"/>)";
+  auto at = [&](const std::string& amount) {
+    std::string d = doc;
+    d.replace(d.find("AMOUNT"), 6, amount);
+    const Sampled s = realizeDefault(bml(d), o);
+    return morph(s, "browInnerUp")[s.frameAt(1.0)];
+  };
+  const float weak = at("0.3"), strong = at("1.0");
+  CHECK(strong > 0.6f);
+  CHECK(weak < 0.6f * strong);
+  CHECK(weak > 0.1f);
+  const Sampled facs = realizeDefault(bml(R"(<faceFacs id="f1" au="4" amount="1" start="0.2" attackPeak="0.5" relax="1.5" end="1.8"/>)"), o);
+  CHECK(morph(facs, "browDownLeft")[facs.frameAt(1.0)] > 0.5f);
+  CHECK(morph(facs, "browDownRight")[facs.frameAt(1.0)] > 0.5f);
+  CHECK(morph(facs, "browInnerUp")[facs.frameAt(1.0)] < 0.05f);
+}
+
+TEST_CASE("speechOpensTheMouthAboutOncePerSyllableAndClosesItAfterwards") {
+  realizer::RealizeOptions o;
+  o.idle = false;
+  // 12 syllables.
+  const Sampled s = realizeDefault(bml(R"(<speech id="s1"><text>Today we will talk about the weather and the sea.</text></speech>)"), o);
+  const auto jaw = morph(s, "jawOpen");
+  // Openings: maxima that rise 0.05 above the preceding minimum and fall 0.05 below them again.
+  int opens = 0;
+  bool seeking_max = false;
+  float lo = jaw[0], hi = jaw[0];
+  for (float w : jaw) {
+    if (seeking_max) {
+      hi = std::max(hi, w);
+      if (w < hi - 0.05f) ++opens, seeking_max = false, lo = w;
+    } else {
+      lo = std::min(lo, w);
+      if (w > lo + 0.05f) seeking_max = true, hi = w;
+    }
+  }
+  float widest = 0;
+  for (float w : jaw) widest = std::max(widest, w);
+  CHECK(widest > 0.35f);
+  CHECK(opens >= 8);
+  CHECK(opens <= 16);
+  const double end = s.sync("s1", "end");
+  for (size_t f = s.frameAt(end + 0.25); f < s.frames(); ++f) {
+    CHECK(jaw[f] < 0.05f);
+    for (const char* v : {"viseme_aa", "viseme_O", "viseme_E", "viseme_PP"}) CHECK(morph(s, v)[f] < 0.05f);
+  }
+  // The timeline lists visemes with times inside the speech.
+  REQUIRE(!s.realized.visemes.empty());
+  CHECK(s.realized.visemes.front().time_s >= s.sync("s1", "start") - 1e-9);
+  CHECK(s.realized.visemes.back().time_s <= end);
+}
+
+TEST_CASE("pAndBAndMCloseTheLips") {
+  realizer::RealizeOptions o;
+  o.idle = false;
+  const Sampled s = realizeDefault(bml(R"(<speech id="s1"><text>Mama bought a map.</text></speech>)"), o);
+  const auto pp = morph(s, "viseme_PP");
+  float best = 0;
+  for (float w : pp) best = std::max(best, w);
+  CHECK(best > 0.6f);
+}
+
+TEST_CASE("blinksComeAtAConversationalRateAndStopWithoutIdle") {
+  const Sampled s = realizeDefault(bml(R"(<wait id="w1" start="0" end="60"/><gaze id="z1" target="left" start="20" end="22"/>)"));
+  const auto blink = morph(s, "eyeBlinkLeft");
+  int blinks = 0;
+  bool closed = false;
+  for (float w : blink) {
+    if (!closed && w > 0.8f) ++blinks, closed = true;
+    if (closed && w < 0.2f) closed = false;
+  }
+  CHECK(blinks >= 18);
+  CHECK(blinks <= 36);
+  realizer::RealizeOptions o;
+  o.idle = false;
+  const Sampled still = realizeDefault(bml(R"(<wait id="w1" start="0" end="10"/>)"), o);
+  for (float w : morph(still, "eyeBlinkLeft")) CHECK(w == 0.0f);
+}
+
+TEST_CASE("aCharacterWithoutTheShapesGetsOneWarningAndTheRestRuns") {
+  auto ch = character::loadCharacter(std::string(ANIMA_TEST_DATA) + "/assets/RobotExpressive.glb");
+  REQUIRE(ch);
+  const Sampled s = realizeOn(ch.value(), bml(R"(<faceLexeme id="f1" lexeme="RAISE_BROWS" amount="1" start="0.2" end="1.5"/>
+                                                 <head id="h1" lexeme="NOD" start="0.2"/>)"));
+  int lacks = 0;
+  for (const auto& d : s.diagnostics.items()) lacks += d.code == "CHARACTER_LACKS_CHANNEL" ? 1 : 0;
+  CHECK(lacks == 1);
+  CHECK(s.realized.realized == 2);
+}
+
+TEST_CASE("emotionsFromFmlVhmlAndMpmlShowOnTheFace") {
+  realizer::RealizeOptions o;
+  o.idle = false;
+  for (const char* lexeme : {"JOY", "ANGER", "SADNESS", "SURPRISE", "THINKING", "CONFUSION"}) {
+    CAPTURE(lexeme);
+    const Sampled s = realizeDefault(bml(std::string("<faceLexeme id=\"f1\" lexeme=\"") + lexeme + "\" amount=\"1\" start=\"0.2\" attackPeak=\"0.5\" relax=\"1.5\" end=\"1.8\"/>"), o);
+    CHECK(s.diagnostics.size() == 0);
+    float any = 0;
+    for (const auto& track : s.realized.animation.morphs)
+      for (size_t k = 0; k < track.weights.size(); ++k) any = std::max(any, track.weights[k]);
+    CHECK(any > 0.3f);
+  }
+}
+
+}  // TEST_SUITE
