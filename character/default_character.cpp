@@ -9,14 +9,7 @@ namespace anima::character {
 Character makeDefaultCharacter() {
   Character c;
   detail::buildDefaultSkeleton(c);
-  c.materials = {
-      {"Skin", {0.86f, 0.67f, 0.56f, 1.0f}, 0.0f, 0.7f, false},
-      {"Shirt", {0.16f, 0.33f, 0.58f, 1.0f}, 0.0f, 0.8f, false},
-      {"Trousers", {0.13f, 0.13f, 0.17f, 1.0f}, 0.0f, 0.9f, false},
-      {"Shoes", {0.09f, 0.07f, 0.06f, 1.0f}, 0.0f, 0.5f, false},
-      {"Eyes", {0.12f, 0.08f, 0.05f, 1.0f}, 0.0f, 0.2f, false},
-      {"Tongue", {0.78f, 0.36f, 0.40f, 1.0f}, 0.0f, 0.6f, false},
-  };
+  c.materials = detail::defaultMaterials();
   c.meshes.push_back(detail::buildDefaultBody(c));
   detail::HeadParts parts;
   Mesh head = detail::buildDefaultHead(c, parts);

@@ -106,6 +106,28 @@ void addFoot(const Character& c, MeshBuilder& mb, bool left) {
 
 }  // namespace
 
+std::vector<Material> defaultMaterials() {
+  // Linear base colours; the face's parts contrast with the skin so that a flat-lit front view
+  // shows the lips, the mouth opening, the eyes and the brows.
+  std::vector<Material> m(kMatLashes + 1);
+  m[kMatSkin] = {"Skin", {0.86f, 0.67f, 0.56f, 1.0f}, 0.0f, 0.7f, false};
+  m[kMatShirt] = {"Shirt", {0.16f, 0.33f, 0.58f, 1.0f}, 0.0f, 0.8f, false};
+  m[kMatTrousers] = {"Trousers", {0.13f, 0.13f, 0.17f, 1.0f}, 0.0f, 0.9f, false};
+  m[kMatShoes] = {"Shoes", {0.09f, 0.07f, 0.06f, 1.0f}, 0.0f, 0.5f, false};
+  m[kMatIris] = {"Iris", {0.10f, 0.24f, 0.40f, 1.0f}, 0.0f, 0.3f, false};
+  m[kMatTongue] = {"Tongue", {0.78f, 0.36f, 0.40f, 1.0f}, 0.0f, 0.6f, false};
+  m[kMatSclera] = {"Sclera", {0.88f, 0.86f, 0.82f, 1.0f}, 0.0f, 0.3f, false};
+  m[kMatPupil] = {"Pupil", {0.01f, 0.01f, 0.012f, 1.0f}, 0.0f, 0.2f, false};
+  m[kMatLips] = {"Lips", {0.50f, 0.16f, 0.15f, 1.0f}, 0.0f, 0.5f, false};
+  m[kMatMouth] = {"Mouth", {0.05f, 0.012f, 0.015f, 1.0f}, 0.0f, 1.0f, false};
+  m[kMatTeeth] = {"Teeth", {0.90f, 0.88f, 0.80f, 1.0f}, 0.0f, 0.35f, false};
+  m[kMatBrows] = {"Brows", {0.07f, 0.045f, 0.03f, 1.0f}, 0.0f, 0.9f, false};
+  m[kMatHair] = {"Hair", {0.09f, 0.055f, 0.035f, 1.0f}, 0.0f, 0.8f, false};
+  m[kMatEyelids] = {"Eyelids", {0.70f, 0.48f, 0.40f, 1.0f}, 0.0f, 0.7f, false};
+  m[kMatLashes] = {"Lashes", {0.03f, 0.02f, 0.02f, 1.0f}, 0.0f, 0.9f, false};
+  return m;
+}
+
 Mesh buildDefaultBody(const Character& c) {
   Mesh mesh;
   mesh.name = "Body";
@@ -118,10 +140,10 @@ Mesh buildDefaultBody(const Character& c) {
     addLeg(c, trousers, left);
     addFoot(c, shoes, left);
   }
-  mesh.primitives.push_back(shirt.build(1));
-  mesh.primitives.push_back(skin.build(0));
-  mesh.primitives.push_back(trousers.build(2));
-  mesh.primitives.push_back(shoes.build(3));
+  mesh.primitives.push_back(shirt.build(kMatShirt));
+  mesh.primitives.push_back(skin.build(kMatSkin));
+  mesh.primitives.push_back(trousers.build(kMatTrousers));
+  mesh.primitives.push_back(shoes.build(kMatShoes));
   return mesh;
 }
 

@@ -20,10 +20,19 @@ glm::vec3 defaultBonePosition(HumanBone bone);
 // inverse bind matrices = inverse rest model transforms). Appends nothing else.
 void buildDefaultSkeleton(Character& c);
 
+// The character's materials, in this order (flat colours, no textures).
+enum DefaultMaterial : int {
+  kMatSkin, kMatShirt, kMatTrousers, kMatShoes, kMatIris, kMatTongue, kMatSclera, kMatPupil,
+  kMatLips, kMatMouth, kMatTeeth, kMatBrows, kMatHair, kMatEyelids, kMatLashes
+};
+std::vector<Material> defaultMaterials();
+
 // Body mesh (shirt, skin, trousers, shoes primitives). Joint indices are Character joints.
 Mesh buildDefaultBody(const Character& c);
 
-// Head mesh: face skin, eyes, tongue primitives; parts tagged for the morphs.
+// Head mesh: face skin, lips, inner mouth, teeth, tongue, eyes (sclera, iris, pupil on the eye
+// bones), eyelids with lash lines, brows and hair, one primitive per material; parts tagged for
+// the morphs.
 struct HeadParts {
   std::vector<std::vector<Part>> primitive_parts;  // per primitive, per vertex: its part
 };
@@ -34,11 +43,22 @@ struct FaceLandmarks {
   glm::vec3 head_centre, head_radii;
   glm::vec3 eye[2];       // [0] left (+X), [1] right
   float eye_radius;
-  glm::vec3 mouth;        // centre of the lip line
+  glm::vec3 mouth;        // centre of the lip line, where the lips part
+  float mouth_half_width; // x of the mouth corners (metres)
   glm::vec3 jaw_pivot;    // the jaw bone
   glm::vec3 nose_tip;
 };
 FaceLandmarks defaultFaceLandmarks();
+
+// Rest height of the upper lip's red above the lip line, and of the lower lip's below it, at x
+// (metres; about 1 mm at the corners, 0 beyond them).
+float upperLipHeight(float x);
+float lowerLipHeight(float x);
+// 1 across the mouth opening, falling to 0 at the corners (an oval profile over x).
+float mouthOpening(float x);
+// Share of the jaw in a head vertex at rest position p (skin weight and jawOpen's weight): the
+// lower lip and chin follow the jaw, the upper lip stays with the head.
+float jawWeight(glm::vec3 p, Part part);
 
 // Adds the ARKit 52 and the 15 visemes to every primitive of `head`.
 void addDefaultMorphs(Mesh& head, const HeadParts& parts);

@@ -5,6 +5,7 @@
 #include "character/detail/mesh_builder.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 namespace anima::character::detail {
@@ -117,25 +118,86 @@ void MeshBuilder::addEllipsoid(glm::vec3 centre, glm::vec3 radii, int lat, int l
   for (int k = 0; k < lon; ++k) indices_.insert(indices_.end(), {bottom, at(lat - 1, k + 1), at(lat - 1, k)});
 }
 
-Primitive MeshBuilder::build(int material, std::vector<Part>* out_parts) {
-  Primitive p;
-  p.material = material;
-  p.positions = positions_;
-  p.indices = indices_;
-  p.normals.assign(positions_.size(), glm::vec3(0.0f));
-  for (size_t t = 0; t + 2 < indices_.size(); t += 3) {
-    const glm::vec3 a = positions_[indices_[t]], b = positions_[indices_[t + 1]], c = positions_[indices_[t + 2]];
+void MeshBuilder::addTriangle(uint32_t a, uint32_t b, uint32_t c, glm::vec3 outside) {
+  const glm::vec3 n = glm::cross(positions_[b] - positions_[a], positions_[c] - positions_[a]);
+  if (glm::dot(n, outside) < 0.0f) std::swap(b, c);
+  indices_.insert(indices_.end(), {a, b, c});
+}
+
+namespace {
+
+std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
+  std::vector<glm::vec3> normals(positions.size(), glm::vec3(0.0f));
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const glm::vec3 a = positions[indices[t]], b = positions[indices[t + 1]], c = positions[indices[t + 2]];
     const glm::vec3 n = glm::cross(b - a, c - a);  // length = 2 x area: area weighting
-    for (int k = 0; k < 3; ++k) p.normals[indices_[t + static_cast<size_t>(k)]] += n;
+    for (int k = 0; k < 3; ++k) normals[indices[t + static_cast<size_t>(k)]] += n;
   }
-  for (glm::vec3& n : p.normals) {
+  for (glm::vec3& n : normals) {
     const float len = glm::length(n);
     n = len > 1e-12f ? n / len : glm::vec3(0, 1, 0);
   }
+  return normals;
+}
+
+}  // namespace
+
+Primitive MeshBuilder::build(int material, std::vector<Part>* out_parts) {
+  return finish(material, indices_, vertexNormals(positions_, indices_), out_parts);
+}
+
+std::vector<Primitive> MeshBuilder::buildGroups(const std::vector<int>& materials, const std::vector<int>& triangle_group,
+                                                std::vector<std::vector<Part>>* out_parts) {
+  const std::vector<glm::vec3> normals = vertexNormals(positions_, indices_);
+  std::vector<Primitive> out;
+  if (out_parts) out_parts->clear();
+  for (size_t g = 0; g < materials.size(); ++g) {
+    std::vector<uint32_t> indices;
+    for (size_t t = 0; t < triangle_group.size() && 3 * t + 2 < indices_.size(); ++t) {
+      if (triangle_group[t] == static_cast<int>(g)) indices.insert(indices.end(), indices_.begin() + 3 * t, indices_.begin() + 3 * t + 3);
+    }
+    if (indices.empty()) continue;
+    std::vector<Part> parts;
+    out.push_back(finish(materials[g], indices, normals, out_parts ? &parts : nullptr));
+    if (out_parts) out_parts->push_back(std::move(parts));
+  }
+  return out;
+}
+
+Primitive MeshBuilder::finish(int material, const std::vector<uint32_t>& indices, const std::vector<glm::vec3>& normals,
+                              std::vector<Part>* out_parts) const {
+  // Keep only the vertices the triangles use, in first-use order (all of them, in order, when
+  // the triangles use every vertex in turn, as build() does).
+  std::vector<uint32_t> remap(positions_.size(), UINT32_MAX);
+  std::vector<uint32_t> order;
+  const bool all = indices.size() == indices_.size();
+  if (all) {
+    for (uint32_t v = 0; v < positions_.size(); ++v) remap[v] = v;
+    order.resize(positions_.size());
+    for (uint32_t v = 0; v < positions_.size(); ++v) order[v] = v;
+  } else {
+    for (uint32_t v : indices) {
+      if (remap[v] == UINT32_MAX) {
+        remap[v] = static_cast<uint32_t>(order.size());
+        order.push_back(v);
+      }
+    }
+  }
+  Primitive p;
+  p.material = material;
+  p.indices.reserve(indices.size());
+  for (uint32_t v : indices) p.indices.push_back(remap[v]);
   p.influences = 4;
-  p.joints.assign(positions_.size(), {});
-  p.weights.assign(positions_.size(), {});
-  for (size_t v = 0; v < positions_.size(); ++v) {
+  p.positions.reserve(order.size());
+  p.normals.reserve(order.size());
+  p.joints.assign(order.size(), {});
+  p.weights.assign(order.size(), {});
+  if (out_parts) out_parts->clear();
+  for (size_t i = 0; i < order.size(); ++i) {
+    const uint32_t v = order[i];
+    p.positions.push_back(positions_[v]);
+    p.normals.push_back(normals[v]);
+    if (out_parts) out_parts->push_back(parts_[v]);
     Influences w = weights_[v];
     std::sort(w.begin(), w.end(), [](const auto& x, const auto& y) {
       return x.second != y.second ? x.second > y.second : x.first < y.first;
@@ -144,11 +206,10 @@ Primitive MeshBuilder::build(int material, std::vector<Part>* out_parts) {
     float sum = 0.0f;
     for (const auto& [j, x] : w) sum += x;
     for (size_t k = 0; k < w.size(); ++k) {
-      p.joints[v][k] = static_cast<uint16_t>(w[k].first);
-      p.weights[v][k] = w[k].second / sum;
+      p.joints[i][k] = static_cast<uint16_t>(w[k].first);
+      p.weights[i][k] = w[k].second / sum;
     }
   }
-  if (out_parts) *out_parts = parts_;
   return p;
 }
 

@@ -14,7 +14,13 @@
 
 namespace anima::character::detail {
 
-enum class Part : uint8_t { Other, HeadSkin, EyeLeft, EyeRight, Tongue };
+// What a vertex belongs to, for the morph targets. HeadSkin is the face skin above the mouth
+// opening (and everywhere away from the mouth), HeadSkinLower the skin below it, so that the two
+// lips can part although they rest on the same positions.
+enum class Part : uint8_t {
+  Other, HeadSkin, EyeLeft, EyeRight, Tongue,
+  HeadSkinLower, Brow, LidUpper, LidLower, TeethUpper, TeethLower, MouthInside, Hair
+};
 
 // Up to 4 (joint, weight) pairs; weights sum to 1.
 using Influences = std::vector<std::pair<int, float>>;
@@ -44,10 +50,26 @@ class MeshBuilder {
                     const std::function<Influences(glm::vec3 p)>& skin, Part part = Part::Other);
   // Finishes: normals from triangles; returns the primitive and the per-vertex parts.
   Primitive build(int material, std::vector<Part>* out_parts = nullptr);
+  // Finishes as one primitive per group: triangle t (the t-th added) goes to group
+  // triangle_group[t] in [0, materials.size()), which gets material materials[group]. Normals are
+  // computed over all triangles first, so a seam between groups shades smoothly; vertices on a
+  // seam are copied into each group. Groups with no triangle give no primitive (and no parts
+  // entry); out_parts gets one list per primitive returned.
+  std::vector<Primitive> buildGroups(const std::vector<int>& materials, const std::vector<int>& triangle_group,
+                                     std::vector<std::vector<Part>>* out_parts = nullptr);
   size_t vertexCount() const { return positions_.size(); }
+  size_t triangleCount() const { return indices_.size() / 3; }
+
+  // Free-form building: a vertex (returns its index) and a triangle, counter-clockwise seen from
+  // outside. If `outside` is not zero the winding is flipped where needed so that the triangle's
+  // normal points along it.
+  uint32_t addVertex(glm::vec3 p, const Influences& w, Part part);
+  void addTriangle(uint32_t a, uint32_t b, uint32_t c, glm::vec3 outside = glm::vec3(0.0f));
+  glm::vec3 position(uint32_t v) const { return positions_[v]; }
 
  private:
-  uint32_t addVertex(glm::vec3 p, const Influences& w, Part part);
+  Primitive finish(int material, const std::vector<uint32_t>& indices, const std::vector<glm::vec3>& normals,
+                   std::vector<Part>* out_parts) const;
   std::vector<glm::vec3> positions_;
   std::vector<Influences> weights_;
   std::vector<Part> parts_;

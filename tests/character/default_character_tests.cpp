@@ -1,5 +1,5 @@
 // The embedded default character: full VRM skeleton, T-pose facing +Z with feet at Y = 0, a
-// ~10k-vertex skinned mesh with smooth weights, ARKit 52 + 15 visemes that move the right
+// ~17k-vertex skinned mesh with smooth weights, ARKit 52 + 15 visemes that move the right
 // regions, and byte-identical output on every generation.
 
 #include <doctest/doctest.h>
@@ -93,7 +93,7 @@ TEST_CASE("defaultCharacterStandsInTPoseFacingPlusZWithFeetOnTheGround") {
   CHECK(hi.y > 1.65f);
   CHECK(hi.y < 1.78f);
   CHECK(vertices > 8000);
-  CHECK(vertices < 14000);
+  CHECK(vertices < 20000);
   // T-pose: hands level with the shoulders, far out on +X (left) and -X (right).
   const auto model = restModelTransforms(c);
   const glm::vec3 lh = model[static_cast<size_t>(c.bone(HumanBone::leftHand))][3];
