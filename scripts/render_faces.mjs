@@ -8,7 +8,7 @@
 // files are served from disk through request interception on a reserved .invalid host.
 //
 // Usage: node scripts/render_faces.mjs [--glb FILE.glb] [--anima build/anima] [--out docs/faces.png]
-//        [--cell PX] [--cols N] [--only name,name,...]
+//        [--cell PX] [--cols N] [--only name,name,...] [--fov DEG] [--look X,Y]  (a close-up: --fov 4 --look 0.032,1.628)
 // Without --glb it runs `anima character --default -o <tmp>.glb` first.
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -19,7 +19,7 @@ import { fileURLToPath } from 'node:url';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const js = path.join(root, 'tests/js');
-const args = { glb: '', anima: path.join(root, 'build/anima'), out: path.join(root, 'docs/faces.png'), cell: 200, cols: 9, only: '' };
+const args = { glb: '', anima: path.join(root, 'build/anima'), out: path.join(root, 'docs/faces.png'), cell: 200, cols: 9, only: '', fov: '15.5', look: '0,1.608' };
 for (let i = 2; i < process.argv.length; i += 2) {
   const k = process.argv[i].replace(/^--/, '');
   if (!(k in args) || i + 1 >= process.argv.length) {
@@ -107,7 +107,7 @@ try {
     return route.fulfill({ contentType: type, body: fs.readFileSync(file) });
   });
   await page.goto(`${host}/`);
-  const dataUrl = await page.evaluate(async ({ cells, cellPx, cols }) => {
+  const dataUrl = await page.evaluate(async ({ cells, cellPx, cols, fov, look }) => {
     const THREE = await import('three');
     const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
     const gltf = await new GLTFLoader().loadAsync('/character.glb');
@@ -127,9 +127,9 @@ try {
     scene.traverse((o) => { if (o.morphTargetDictionary && o.morphTargetDictionary.jawOpen !== undefined) heads.push(o); });
     const presets = gltf.parser.json.extensions?.VRMC_vrm?.expressions?.preset ?? {};
     const nodes = gltf.parser.json.nodes;
-    const camera = new THREE.PerspectiveCamera(18, 1, 0.1, 10);
-    camera.position.set(0, 1.60, 0.80);
-    camera.lookAt(0, 1.595, 0);
+    const camera = new THREE.PerspectiveCamera(fov, 1, 0.1, 10);
+    camera.position.set(look[0], look[1] + 0.007, 0.80);
+    camera.lookAt(look[0], look[1], 0);
     const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     renderer.setPixelRatio(1);
     renderer.setSize(cellPx, cellPx);
@@ -167,7 +167,7 @@ try {
       g.fillText(c.label, x + cellPx / 2, y + cellPx + label_px / 2);
     }
     return sheet.toDataURL('image/png');
-  }, { cells, cellPx: Number(args.cell), cols: Math.min(Number(args.cols), cells.length) });
+  }, { cells, cellPx: Number(args.cell), cols: Math.min(Number(args.cols), cells.length), fov: Number(args.fov), look: args.look.split(',').map(Number) });
   fs.mkdirSync(path.dirname(args.out), { recursive: true });
   fs.writeFileSync(args.out, Buffer.from(dataUrl.split(',')[1], 'base64'));
   console.log(`${args.out}: ${cells.length} faces`);

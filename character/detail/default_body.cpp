@@ -123,7 +123,7 @@ std::vector<Material> defaultMaterials() {
   m[kMatTeeth] = {"Teeth", {0.90f, 0.88f, 0.80f, 1.0f}, 0.0f, 0.35f, false};
   m[kMatBrows] = {"Brows", {0.07f, 0.045f, 0.03f, 1.0f}, 0.0f, 0.9f, false};
   m[kMatHair] = {"Hair", {0.09f, 0.055f, 0.035f, 1.0f}, 0.0f, 0.8f, false};
-  m[kMatEyelids] = {"Eyelids", {0.70f, 0.48f, 0.40f, 1.0f}, 0.0f, 0.7f, false};
+  m[kMatEyelids] = {"Eyelids", {0.78f, 0.56f, 0.46f, 1.0f}, 0.0f, 0.7f, false};
   m[kMatLashes] = {"Lashes", {0.03f, 0.02f, 0.02f, 1.0f}, 0.0f, 0.9f, false};
   return m;
 }

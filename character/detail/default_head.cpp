@@ -57,9 +57,11 @@ glm::vec3 skinAt(glm::vec3 unit) {
   d.z -= front_mask * 0.003f * blob2(p, 0.0f, 1.578f, 0.004f, 0.004f);           // philtrum
   for (int s = 0; s < 2; ++s) {
     const glm::vec3 e = f.eye[s];
-    d.z -= front_mask * 0.016f * blob2(p, e.x, e.y, 0.017f, 0.011f);             // eye socket
-    d.z += front_mask * 0.005f * blob2(p, e.x, e.y + 0.02f, 0.022f, 0.006f);     // brow ridge
     const float side = s == 0 ? 1.0f : -1.0f;
+    // The socket is deep enough for the lids, not the skin, to outline the eye; its centre sits
+    // toward the nose, where the face stands further forward.
+    d.z -= front_mask * 0.021f * blob2(p, e.x - side * 0.0015f, e.y, 0.021f, 0.0135f);  // eye socket
+    d.z += front_mask * 0.005f * blob2(p, e.x, e.y + 0.02f, 0.022f, 0.006f);     // brow ridge
     const float ear_mask = std::clamp((side * unit.x - 0.8f) / 0.15f, 0.0f, 1.0f);
     d.x += side * ear_mask * 0.014f * std::exp(-std::pow((p.y - 1.615f) / 0.025f, 2.0f) -
                                                  std::pow((p.z - f.head_centre.z) / 0.014f, 2.0f));
@@ -297,24 +299,24 @@ void addEye(Builder& b, int side, int joint, int head) {
   };
   auto upperMargin = [](float az) { return 16 * kDeg - 0.30f * az * az; };
   auto lowerMargin = [s](float az) { return -24 * kDeg + 0.22f * az * az + 3 * kDeg * s * std::sin(az); };
-  const float az_max = 80 * kDeg;
+  const float az_max = 100 * kDeg, lash_max = 64 * kDeg;  // lids wrap past the eye's sides
   auto out = [e](glm::vec3 p) { return p - e; };
   auto headSkin = [head](glm::vec3) { return one(head); };
   const float ru = r + 0.0018f, rl = r + 0.0012f;
-  addPatch(b, 8, 16, [=](float t, float k) {
+  addPatch(b, 10, 20, [=](float t, float k) {
     const float az = (2 * k - 1) * az_max, m = upperMargin(az);
-    return shell(ru, az, m + (75 * kDeg - m) * t * t);
+    return shell(ru, az, m + (125 * kDeg - m) * t * t);  // over the top, so a closed lid still covers
   }, headSkin, Part::LidUpper, out, kEyelids);
   addPatch(b, 2, 16, [=](float t, float k) {
-    const float az = (2 * k - 1) * az_max * 0.8f, m = upperMargin(az);
-    return shell(ru + 0.0004f, az, m - 1.2f * kDeg + 4.0f * kDeg * t * (1.0f - 0.5f * std::abs(2 * k - 1)));
+    const float az = (2 * k - 1) * lash_max, m = upperMargin(az);
+    return shell(ru + 0.0005f, az, m - 1.5f * kDeg + 5.0f * kDeg * t * (1.0f - 0.5f * std::abs(2 * k - 1)));
   }, headSkin, Part::LidUpper, out, kLashes);
-  addPatch(b, 5, 16, [=](float t, float k) {
+  addPatch(b, 5, 20, [=](float t, float k) {
     const float az = (2 * k - 1) * az_max, m = lowerMargin(az);
-    return shell(rl, az, m - (70 * kDeg + m) * t * t);
+    return shell(rl, az, m - (110 * kDeg + m) * t * t);
   }, headSkin, Part::LidLower, out, kEyelids);
   addPatch(b, 1, 16, [=](float t, float k) {
-    const float az = (2 * k - 1) * az_max * 0.75f, m = lowerMargin(az);
+    const float az = (2 * k - 1) * lash_max * 0.94f, m = lowerMargin(az);
     return shell(rl + 0.0003f, az, m + 0.6f * kDeg - 1.6f * kDeg * t);
   }, headSkin, Part::LidLower, out, kLashes);
 }

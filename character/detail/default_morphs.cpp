@@ -175,8 +175,8 @@ std::map<std::string, Field> arkitFields() {
       return region(p, part, s * 0.048f, 1.654f, 0.017f, 0.013f) * sideMask(p, s) * glm::vec3(0, 0.008f, 0);
     };
     m["cheekSquint" + side] = [=](glm::vec3 p, Part part) {
-      return region(p, part, s * 0.040f, 1.600f, 0.018f, 0.014f) * sideMask(p, s) * glm::vec3(0, 0.005f, 0.002f) +
-             lid(p, part, Part::LidLower, e, -9 * kDeg);
+      return region(p, part, s * 0.040f, 1.600f, 0.018f, 0.014f) * sideMask(p, s) * glm::vec3(0, 0.007f, 0.003f) +
+             lid(p, part, Part::LidLower, e, -12 * kDeg);
     };
     m["noseSneer" + side] = [=](glm::vec3 p, Part part) {
       const float wrinkles = std::sin((p.y - 1.60f) * 2.0f * 3.14159265f / 0.0045f);
