@@ -23,7 +23,7 @@ const args = { glb: '', anima: path.join(root, 'build/anima'), out: path.join(ro
 for (let i = 2; i < process.argv.length; i += 2) {
   const k = process.argv[i].replace(/^--/, '');
   if (!(k in args) || i + 1 >= process.argv.length) {
-    console.error('usage: node scripts/render_faces.mjs [--glb F.glb] [--anima PATH] [--out F.png] [--cell PX] [--cols N] [--only a,b]');
+    console.error('usage: node scripts/render_faces.mjs [--glb F.glb] [--anima PATH] [--out F.png] [--cell PX] [--cols N] [--only a,b] [--fov DEG] [--look X,Y]');
     process.exit(2);
   }
   args[k] = process.argv[i + 1];

@@ -419,7 +419,7 @@ float jawWeight(glm::vec3 p, Part part) {
   switch (part) {
     case Part::Tongue:
     case Part::TeethLower: return 1.0f;
-    case Part::MouthInside: return smoothstep01(f.mouth.y + 0.004f, f.mouth.y - 0.014f, p.y);
+    case Part::MouthInside: return smoothstep01(f.mouth.y + 0.004f, f.mouth.y - 0.012f, p.y);  // the floor follows the jaw
     case Part::HeadSkin:
     case Part::HeadSkinLower: {
       const float base = smoothstep01(1.577f, 1.548f, p.y) * smoothstep01(0.0f, 0.05f, p.z - f.head_centre.z);
@@ -442,15 +442,17 @@ Mesh buildDefaultHead(const Character& c, HeadParts& out_parts) {
   }
   addHair(b, head);
   // The mouth: a cavity wound inwards, the teeth, the tongue.
-  const glm::vec3 cav_c(0.0f, f.mouth.y - 0.008f, 0.058f), cav_r(0.040f, 0.024f, 0.033f);
+  // Its far wall stays in front of the neck's top (z 0.055 m), which reaches up behind the mouth,
+  // and its floor and sides behind the skin of the chin and the cheeks.
+  const glm::vec3 cav_c(0.0f, f.mouth.y - 0.004f, 0.076f), cav_r(0.033f, 0.019f, 0.017f);
   addPatch(b, 12, 24, [&](float t, float k) {
     const float th = t * kPi, ph = 2.0f * kPi * k;
     return cav_c + cav_r * unitAt(th, ph);
   }, [&](glm::vec3 p) { return headJaw(jawWeight(p, Part::MouthInside), head, jaw); }, Part::MouthInside,
            [cav_c](glm::vec3 p) { return cav_c - p; }, kMouth);
-  addTeeth(b, f.mouth.y + 0.006f, f.mouth.y - 0.0032f, 0.062f, 0.026f, head, Part::TeethUpper, true);
-  addTeeth(b, f.mouth.y - 0.0045f, f.mouth.y - 0.013f, 0.061f, 0.0238f, jaw, Part::TeethLower, false);
-  const glm::vec3 tc(0.0f, f.mouth.y - 0.0085f, 0.050f), tr(0.016f, 0.0065f, 0.031f);
+  addTeeth(b, f.mouth.y + 0.006f, f.mouth.y - 0.0032f, 0.066f, 0.022f, head, Part::TeethUpper, true);
+  addTeeth(b, f.mouth.y - 0.0045f, f.mouth.y - 0.013f, 0.065f, 0.0205f, jaw, Part::TeethLower, false);
+  const glm::vec3 tc(0.0f, f.mouth.y - 0.0085f, 0.064f), tr(0.015f, 0.0065f, 0.019f);
   addPatch(b, 8, 16, [&](float t, float k) { return tc + tr * unitAt(t * kPi, 2.0f * kPi * k); },
            [jaw](glm::vec3) { return one(jaw); }, Part::Tongue, [tc](glm::vec3 p) { return p - tc; }, kTongue);
   Mesh mesh;

@@ -79,8 +79,11 @@ float corner(glm::vec3 p, Part part, float s) {
 float mouthArea(glm::vec3 p, Part part) { return region(p, part, 0.0f, lm().mouth.y, 0.035f, 0.02f); }
 
 float jawRegion(glm::vec3 p, Part part) { return jawWeight(p, part); }
+// The jaw opening: a turn about the jaw bone, with the forward glide of the mandible that comes
+// with a wide opening (0.7 mm a degree), so that the chin drops more than it retreats and the
+// skin under the lip does not fold behind the mouth.
 glm::vec3 jawRotation(glm::vec3 p, Part part, float angle_rad) {
-  return jawRegion(p, part) * rotateAbout(p, lm().jaw_pivot, {1, 0, 0}, angle_rad);
+  return jawRegion(p, part) * (rotateAbout(p, lm().jaw_pivot, {1, 0, 0}, angle_rad) + glm::vec3(0, 0, 0.04f * angle_rad));
 }
 
 // The lips parting at the centre of the mouth: the upper edge up by `up`, the lower down by `down`.
@@ -143,6 +146,7 @@ std::map<std::string, Field> arkitFields() {
     m["eyeLookOut" + side] = eyeRotation(e, {0, 1, 0}, s * 28 * kDeg);
     m["mouthSmile" + side] = [=](glm::vec3 p, Part part) {
       return corner(p, part, s) * glm::vec3(s * 0.007f, 0.009f, -0.003f) +
+             upperLip(p, part) * gaussX(p, s * 0.014f, 0.014f) * sideMask(p, s) * glm::vec3(0, 0.0015f, 0) +
              region(p, part, s * 0.040f, 1.585f, 0.016f, 0.014f) * sideMask(p, s) * glm::vec3(s * 0.001f, 0.004f, 0.002f);
     };
     m["mouthFrown" + side] = [=](glm::vec3 p, Part part) {
@@ -242,7 +246,7 @@ std::map<std::string, Field> arkitFields() {
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, float>>>>& visemeMixes() {
   static const std::vector<std::pair<std::string, std::vector<std::pair<std::string, float>>>> k = {
       {"viseme_sil", {{"mouthClose", 0.5f}, {"mouthRollLower", 0.15f}}},
-      {"viseme_PP", {{"mouthPressLeft", 1.0f}, {"mouthPressRight", 1.0f}, {"mouthClose", 0.6f}, {"mouthRollLower", 0.3f}, {"mouthRollUpper", 0.3f}}},
+      {"viseme_PP", {{"mouthPressLeft", 0.5f}, {"mouthPressRight", 0.5f}, {"mouthClose", 0.4f}, {"mouthRollLower", 0.1f}, {"mouthRollUpper", 0.1f}}},
       {"viseme_FF", {{"mouthRollLower", 0.9f}, {"mouthUpperUpLeft", 0.5f}, {"mouthUpperUpRight", 0.5f}, {"jawOpen", 0.08f}}},
       {"viseme_TH", {{"jawOpen", 0.18f}, {"tongueOut", 0.45f}}},
       {"viseme_DD", {{"jawOpen", 0.25f}, {"mouthStretchLeft", 0.3f}, {"mouthStretchRight", 0.3f}}},
@@ -255,7 +259,7 @@ const std::vector<std::pair<std::string, std::vector<std::pair<std::string, floa
       {"viseme_E", {{"jawOpen", 0.35f}, {"mouthStretchLeft", 0.5f}, {"mouthStretchRight", 0.5f}, {"mouthUpperUpLeft", 0.2f}, {"mouthUpperUpRight", 0.2f}}},
       {"viseme_I", {{"jawOpen", 0.2f}, {"mouthSmileLeft", 0.5f}, {"mouthSmileRight", 0.5f}, {"mouthStretchLeft", 0.3f}, {"mouthStretchRight", 0.3f}}},
       {"viseme_O", {{"jawOpen", 0.4f}, {"mouthFunnel", 0.8f}}},
-      {"viseme_U", {{"jawOpen", 0.12f}, {"mouthPucker", 0.9f}, {"mouthFunnel", 0.3f}}},
+      {"viseme_U", {{"jawOpen", 0.1f}, {"mouthPucker", 1.0f}, {"mouthFunnel", 0.2f}}},
   };
   return k;
 }

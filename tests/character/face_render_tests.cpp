@@ -40,15 +40,21 @@ int targetIndex(const std::string& name) {
   return static_cast<int>(it - names.begin());
 }
 
-// The head with morph weights (target, weight01) applied, seen from +Z.
+// The character with the head's morph weights (target, weight01) applied, seen from +Z.
 Picture renderWeights(const std::vector<std::pair<int, float>>& weights) {
   const Character& c = defaultCharacter();
   const glm::vec3 light = glm::normalize(glm::vec3(0.3f, 0.6f, 1.0f));
   Picture pic;
-  for (const Primitive& prim : head().primitives) {
+  // The body too: whatever shows through the open mouth must be the mouth, not the neck.
+  std::vector<const Primitive*> prims;
+  for (int m : {kDefaultBodyMesh, kDefaultHeadMesh})
+    for (const Primitive& prim : c.meshes[static_cast<size_t>(m)].primitives) prims.push_back(&prim);
+  for (const Primitive* pr : prims) {
+    const Primitive& prim = *pr;
     std::vector<glm::vec3> p = prim.positions;
     for (const auto& [t, w] : weights)
-      for (size_t v = 0; v < p.size(); ++v) p[v] += w * prim.targets[static_cast<size_t>(t)].position_deltas[v];
+      if (!prim.targets.empty())
+        for (size_t v = 0; v < p.size(); ++v) p[v] += w * prim.targets[static_cast<size_t>(t)].position_deltas[v];
     const glm::vec3 base = glm::vec3(c.materials[static_cast<size_t>(prim.material)].base_color);
     for (size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
       const glm::vec3 a = p[prim.indices[i]], b = p[prim.indices[i + 1]], d = p[prim.indices[i + 2]];
@@ -178,6 +184,8 @@ TEST_CASE("theNeutralMouthIsShutAndJawOpenAndTheOpenVisemesShowTheDarkMouthCavit
     CHECK(darkInMouth(render(v)) >= 20);
   }
   CHECK(count(render("jawOpen"), -kMouthX, kMouthX, kMouthBottom, kMouthTop, materialIndex("Teeth")) >= 30);
+  // Nothing skin-coloured (the neck behind, the inside of the face) shows through the opening.
+  CHECK(count(render("jawOpen"), -0.012f, 0.012f, 1.545f, 1.560f, materialIndex("Skin")) == 0);
   for (const char* shut : {"viseme_PP", "mouthClose", "mouthPressLeft", "mouthPucker"}) {
     CAPTURE(shut);
     CHECK(darkInMouth(render(shut)) == 0);
