@@ -76,7 +76,7 @@ int realizeMain(const RealizeArgs& a) {
     ch = &loaded;
   }
 
-  auto run_session = runSession(a.run);
+  auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon));
   if (!run_session) return 1;
   realizer::Session& session = *run_session;
   printDiagnostics(session);

@@ -8,12 +8,13 @@
 
 namespace anima::cli {
 
-std::optional<realizer::Session> runSession(const RunOptions& args) {
+std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_ptr<const realizer::LexemeResolver> lexemes) {
   auto scene = loadScene(args.scene_path);
   if (!scene) return std::nullopt;
   realizer::SessionOptions options;
   options.scene = std::move(*scene);
   options.events = args.events;
+  options.lexemes = std::move(lexemes);
   std::optional<realizer::Session> session(std::in_place, std::move(options));
   std::vector<Submission> files = args.files;
   std::stable_sort(files.begin(), files.end(), [](const Submission& a, const Submission& b) { return a.time_s < b.time_s; });

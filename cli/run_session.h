@@ -1,6 +1,7 @@
 #pragma once
 // The session every markup subcommand runs: read each file, submit it, report the diagnostics.
 
+#include <memory>
 #include <optional>
 
 #include "cli/options.h"
@@ -10,7 +11,9 @@ namespace anima::cli {
 
 // Submits every file in time order (stable: command-line order for equal times). nullopt when
 // the scene cannot be loaded (already reported on stderr).
-std::optional<realizer::Session> runSession(const RunOptions& options);
+// `lexemes` maps generators' lexemes before scheduling (null: over the built-in gesture lexicon).
+std::optional<realizer::Session> runSession(const RunOptions& options,
+                                            std::shared_ptr<const realizer::LexemeResolver> lexemes = nullptr);
 
 // Every issue of the session on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.
 void printDiagnostics(const realizer::Session& session);

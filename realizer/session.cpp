@@ -11,7 +11,9 @@ std::shared_ptr<const scheduler::SpeechTiming> speechOrDefault(const SessionOpti
 }  // namespace
 
 Session::Session(SessionOptions options)
-    : options_(std::move(options)), speech_(speechOrDefault(options_)), composer_(*speech_, options_.scene) {}
+    : options_(std::move(options)), speech_(speechOrDefault(options_)), composer_(*speech_, options_.scene) {
+  if (!options_.lexemes) options_.lexemes = std::make_shared<LexemeResolver>(GestureLexicon::builtIn());
+}
 
 bool Session::hasErrors() const {
   for (const auto& i : issues())
@@ -71,6 +73,7 @@ void Session::submit(std::string_view bytes, const std::string& file, const std:
   ro.document_index = sequence;
   markup::Diagnostics diags;
   markup::Document doc = markup::readDocument(bytes, ro, diags);
+  options_.lexemes->apply(doc, diags);
   const int reader_group = groups_;  // the group of the first block flushed below, if any
   for (auto& d : diags.items()) {
     if (d.file.empty()) d.file = file;

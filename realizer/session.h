@@ -16,6 +16,7 @@
 
 #include "markup/diagnostics.h"
 #include "markup/reader.h"
+#include "realizer/behaviors/lexeme_resolver.h"
 #include "realizer/feedback.h"
 #include "scheduler/composer.h"
 #include "scheduler/scene.h"
@@ -29,6 +30,9 @@ struct SessionOptions {
   scheduler::Scene scene = scheduler::defaultScene();
   std::vector<markup::ExternalEvent> events;
   std::shared_ptr<const scheduler::SpeechTiming> speech;  // null: the deterministic text model
+  // Maps generators' gesture and head lexemes onto the lexicon before scheduling; null: over the
+  // built-in gesture lexicon (`--lexicon` gives one over the user's).
+  std::shared_ptr<const LexemeResolver> lexemes;
 };
 
 class Session {

@@ -7,6 +7,7 @@
 #include "face/fap.h"
 #include "face/visemes.h"
 #include "markup/behavior_types.h"
+#include "realizer/behaviors/lexeme_resolver.h"
 #include "scheduler/speech_timing.h"
 
 namespace anima::realizer {
@@ -53,14 +54,9 @@ HeadMotion headMotion(std::string_view lexeme) {
   };
   for (const Entry& e : kTable)
     if (e.name == lexeme) return e.motion;
-  // Generator names by their parts (Greta's UP, DOWN_ASIDE_LEFT, ...).
-  auto has = [&](std::string_view part) { return lexeme.find(part) != std::string_view::npos; };
-  if (has("NOD") || has("DOWN")) return HeadMotion::Nod;
-  if (has("SHAKE") || has("NEGAT")) return HeadMotion::Shake;
-  if (has("LEFT")) return has("TILT") ? HeadMotion::TiltLeft : HeadMotion::TurnLeft;
-  if (has("RIGHT")) return has("TILT") ? HeadMotion::TiltRight : HeadMotion::TurnRight;
-  if (has("UP")) return HeadMotion::TurnUp;
-  if (has("TILT") || has("ASIDE")) return HeadMotion::Tilt;
+  // Names the session's LexemeResolver did not rewrite (a user's lexicon): by their parts.
+  const std::string_view by_parts = headLexemeByParts(lexeme);
+  if (!by_parts.empty() && by_parts != lexeme) return headMotion(by_parts);
   return HeadMotion::Nod;
 }
 
@@ -153,13 +149,14 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
       };
       switch (beh.type) {
         case BehaviorType::Gesture: {
-          GestureMatch m = lexicon.resolve(beh.lexeme);
+          const markup::Param* form = beh.param("form");
+          GestureMatch m = lexicon.resolve(form ? std::string_view(form->text) : std::string_view(beh.lexeme));
           if (!m.form) {
             diagnostics.report(markup::Severity::Warning, markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, {}, plan.file, beh.pos,
                                "no gesture in the lexicon fits lexeme \"" + beh.lexeme + "\"; " + beh.id + " dropped", feedback_id);
             continue;
           }
-          if (!m.exact) warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "gesture lexeme " + m.how);
+          if (!m.exact) warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "gesture " + beh.id + ": lexeme " + m.how);
           p.kind = ProgramKind::Gesture;
           p.gesture = m.form;
           p.side = sideOf(m.form->hands, m.hand);

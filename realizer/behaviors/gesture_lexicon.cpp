@@ -144,9 +144,7 @@ std::optional<std::string> GestureLexicon::merge(std::string_view text) {
   json doc = json::parse(text.begin(), text.end(), nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return std::string("not a JSON object");
   Reader r;
-  std::map<std::string, std::array<float, 5>> shapes = {
-      {"RELAXED", {10, 18, 22, 26, 30}}, {"OPEN", {0, 4, 4, 6, 8}}, {"POINT", {40, 0, 85, 90, 95}},
-      {"FIST", {45, 85, 90, 92, 95}}};
+  std::map<std::string, std::array<float, 5>> shapes = shapes_;
   if (doc.contains("shapes")) {
     if (!doc["shapes"].is_object()) return std::string("shapes: expected an object");
     for (const auto& [name, s] : doc["shapes"].items()) {
@@ -168,6 +166,10 @@ std::optional<std::string> GestureLexicon::merge(std::string_view text) {
       GestureForm form;
       form.lexeme = upper(name);
       if (g.contains("description") && g["description"].is_string()) form.description = g["description"].get<std::string>();
+      if (g.contains("timing")) {
+        if (!g["timing"].is_string()) return where + ".timing: expected a lexeme of the built-in lexicon";
+        form.timing = upper(g["timing"].get<std::string>());
+      }
       if (g.contains("hands")) {
         std::string h = g["hands"].is_string() ? upper(g["hands"].get<std::string>()) : "";
         if (h == "BOTH") form.hands = Hands::Both;
@@ -194,6 +196,7 @@ std::optional<std::string> GestureLexicon::merge(std::string_view text) {
     if (it == forms.end() || !it->second.right.stroke.size()) return "gestures." + name + ".same_as: unknown lexeme " + target;
     GestureForm copy = it->second;
     copy.lexeme = name;
+    copy.timing = forms[name].timing;
     if (!forms[name].description.empty()) copy.description = forms[name].description;
     forms[name] = std::move(copy);
   }
@@ -208,6 +211,7 @@ std::optional<std::string> GestureLexicon::merge(std::string_view text) {
     }
   }
   rest_ = rest;
+  shapes_ = std::move(shapes);
   forms_ = std::move(forms);
   aliases_ = std::move(aliases);
   return std::nullopt;
@@ -248,10 +252,7 @@ GestureMatch GestureLexicon::resolve(std::string_view name) const {
     else if (last == "L" || last == "LEFT" || last == "LH") m.hand = -1, side = "left hand";
   }
   const GestureForm* hit = viaAlias(u);
-  std::string via = hit ? u : "";
-  for (size_t i = 0; !hit && i < tokens.size(); ++i) {
-    if ((hit = viaAlias(tokens[i]))) via = tokens[i];
-  }
+  for (size_t i = 0; !hit && i < tokens.size(); ++i) hit = viaAlias(tokens[i]);
   if (!hit) return m;
   m.form = hit;
   m.how = std::string(name) + " read as " + hit->lexeme + (side.empty() ? "" : " (" + side + ")");

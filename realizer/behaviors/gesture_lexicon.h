@@ -44,6 +44,7 @@ enum class Hands : uint8_t { One, Both };
 struct GestureForm {
   std::string lexeme;
   std::string description;
+  std::string timing = "BEAT";   // the scheduler lexicon entry whose phase durations a new lexeme borrows
   Hands hands = Hands::One;
   HandForm right;
   std::optional<HandForm> left;  // a BOTH gesture whose left hand does not mirror the right (right-arm space)
@@ -77,6 +78,7 @@ class GestureLexicon {
 
  private:
   ArmPose rest_;
+  std::map<std::string, std::array<float, 5>> shapes_;  // hand shapes by name: finger curls (deg)
   std::map<std::string, GestureForm, std::less<>> forms_;
   std::map<std::string, std::string, std::less<>> aliases_;
 };

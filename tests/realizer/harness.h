@@ -55,6 +55,7 @@ inline Sampled realizeOn(const character::Character& ch, const std::string& mark
   Sampled s;
   realizer::SessionOptions so;
   if (scene) so.scene = *scene;
+  if (options.lexicon) so.lexemes = std::make_shared<realizer::LexemeResolver>(*options.lexicon);
   realizer::Session session(so);
   options.scene = &so.scene;
   session.submit(markup, "test.bml", ".", 0.0);
