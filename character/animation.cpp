@@ -20,6 +20,10 @@ Status validateAnimation(const Character& c, const Animation& a) {
     if (static_cast<size_t>(a.translation_joint) >= c.joints.size()) return bad("translation joint out of range");
     if (a.translations.size() != a.frames) return bad("translations must have one entry per frame");
   }
+  for (const auto& t : a.more_translations) {
+    if (t.joint < 0 || static_cast<size_t>(t.joint) >= c.joints.size()) return bad("translation joint out of range");
+    if (t.values.size() != a.frames) return bad("translations must have one entry per frame");
+  }
   for (const MeshWeightTrack& m : a.morphs) {
     if (m.mesh < 0 || static_cast<size_t>(m.mesh) >= c.meshes.size()) return bad("morph track mesh out of range");
     const size_t targets = c.meshes[static_cast<size_t>(m.mesh)].target_names.size();

@@ -28,6 +28,13 @@ struct Animation {
   int translation_joint = -1;     // joint whose translation is driven (usually hips), -1 = none
   std::vector<glm::vec3> translations;  // one per frame, local, metres
   std::vector<MeshWeightTrack> morphs;
+  // More joints whose translation is driven (the hips of further character copies): one value
+  // per frame each, local, metres. Not evaluated by sampleAnimation; written like `translations`.
+  struct TranslationTrack {
+    int joint = -1;
+    std::vector<glm::vec3> values;
+  };
+  std::vector<TranslationTrack> more_translations;
 
   double timeOf(size_t frame) const { return static_cast<double>(frame) / fps; }
 };

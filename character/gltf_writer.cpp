@@ -159,6 +159,7 @@ void addAnimation(const Character& c, const Animation& a, BufferBuilder& bb, tin
     addChannel(anim, input, bb.addVec4(q, 0), a.joints[k], "rotation");
   }
   if (a.translation_joint >= 0) addChannel(anim, input, bb.addVec3(a.translations, false, 0), a.translation_joint, "translation");
+  for (const auto& t : a.more_translations) addChannel(anim, input, bb.addVec3(t.values, false, 0), t.joint, "translation");
   for (const MeshWeightTrack& m : a.morphs) {
     const int output = bb.addFloats(m.weights, false);
     for (size_t j = 0; j < c.joints.size(); ++j) {

@@ -119,7 +119,7 @@ int realizeMain(const RealizeArgs& a) {
     const std::string first = a.run.files.front().path;
     out = first == "-" ? std::string("realized.glb") : std::filesystem::path(first).replace_extension(".glb").string();
   }
-  if (auto s = character::writeGlbFile(*ch, &r.animation, out); !s) {
+  if (auto s = character::writeGlbFile(r.fileCharacter(*ch), &r.animation, out); !s) {
     std::cerr << character::formatError(out, s.error()) << '\n';
     return 1;
   }
@@ -128,7 +128,7 @@ int realizeMain(const RealizeArgs& a) {
     return 1;
   }
   if (!a.bvh_path.empty()) {
-    if (auto s = character::writeBvhFile(*ch, r.animation, a.bvh_path); !s) {
+    if (auto s = character::writeBvhFile(r.fileCharacter(*ch), r.animation, a.bvh_path); !s) {
       std::cerr << character::formatError(a.bvh_path, s.error()) << '\n';
       return 1;
     }

@@ -5,28 +5,47 @@
 #include <iostream>
 
 #include "markup/diagnostics.h"
+#include "markup/reader.h"
 
 namespace anima::cli {
 
 std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_ptr<const realizer::LexemeResolver> lexemes) {
   auto scene = loadScene(args.scene_path);
   if (!scene) return std::nullopt;
+  std::vector<Submission> files = args.files;
+  std::stable_sort(files.begin(), files.end(), [](const Submission& a, const Submission& b) { return a.time_s < b.time_s; });
+  std::vector<std::optional<std::string>> bytes;
+  for (const auto& f : files) bytes.push_back(readFile(f.path));
+  // A gaze or pointing target may name another character of the run (it means that character's
+  // head): every character the documents name is a target, unless the scene defines the name.
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (!bytes[i]) continue;
+    markup::ReadOptions ro;
+    ro.file = files[i].path;
+    markup::Diagnostics scratch;
+    const markup::Document doc = markup::readDocument(*bytes[i], ro, scratch);
+    auto add = [&](const std::string& id) {
+      if (!id.empty() && !scene->has(id)) scene->targets[id] = {0.0, 1.6, 1.0};
+    };
+    for (const auto& block : doc.blocks) {
+      add(block.character);
+      for (const auto& b : block.behaviors) add(b.character);
+    }
+  }
   realizer::SessionOptions options;
   options.scene = std::move(*scene);
   options.events = args.events;
   options.lexemes = std::move(lexemes);
   std::optional<realizer::Session> session(std::in_place, std::move(options));
-  std::vector<Submission> files = args.files;
-  std::stable_sort(files.begin(), files.end(), [](const Submission& a, const Submission& b) { return a.time_s < b.time_s; });
-  for (const auto& f : files) {
+  for (size_t i = 0; i < files.size(); ++i) {
+    const Submission& f = files[i];
     std::string name = f.path == "-" ? std::string("-") : f.path;
     std::string base = f.path == "-" ? std::string(".") : std::filesystem::path(f.path).parent_path().string();
-    auto bytes = readFile(f.path);
-    if (!bytes) {
+    if (!bytes[i]) {
       session->submitUnreadable(name, f.time_s);
       continue;
     }
-    session->submit(*bytes, name, base, f.time_s);
+    session->submit(*bytes[i], name, base, f.time_s);
   }
   return session;
 }

@@ -5,9 +5,51 @@
 
 #include "face/blinks.h"
 #include "face/visemes.h"
-#include "realizer/frame/character_frame.h"
 
 namespace anima::realizer {
+
+std::vector<Program> programsFor(const CompiledRun& run, int index, const glm::vec3& position_m) {
+  std::vector<Program> out;
+  for (const Program& p : run.programs) {
+    if (p.character != index) continue;
+    out.push_back(p);
+    if (p.target_character < 0) out.back().target -= position_m;
+  }
+  return out;
+}
+
+FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint64_t seed, bool idle,
+                     std::vector<VisemeEvent>* out_visemes) {
+  FacePlan face;
+  for (const FaceItem& f : run.faces)
+    if (f.character == index) face.programs.push_back(f.program);
+  std::vector<face::VisemeKey> keys;
+  for (const SpeechProgram& sp : run.speeches) {
+    if (sp.character != index) continue;
+    keys.clear();
+    face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
+    for (const auto& k : keys) {
+      if (k.start_s >= sp.cut_s) break;
+      face::VisemeKey cut = k;
+      cut.end_s = std::min(cut.end_s, sp.cut_s);
+      face.visemes.push_back(cut);
+    }
+  }
+  std::stable_sort(face.visemes.begin(), face.visemes.end(),
+                   [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
+  if (out_visemes)
+    for (const auto& k : face.visemes)
+      if (k.viseme != face::Viseme::sil) out_visemes->push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
+  if (idle) {
+    std::vector<double> gaze_shifts;
+    for (const Program& p : run.programs)
+      if (p.character == index && (p.kind == ProgramKind::Gaze || p.kind == ProgramKind::GazeShift)) gaze_shifts.push_back(p.t.start_s);
+    std::sort(gaze_shifts.begin(), gaze_shifts.end());
+    // Each character blinks on its own.
+    face::planBlinks(duration_s, seed + static_cast<uint64_t>(index) * 0x9E3779B97F4A7C15ull, gaze_shifts, face.blinks);
+  }
+  return face;
+}
 
 Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character::Character& character,
                  const RealizeOptions& options, markup::Diagnostics& diagnostics) {
@@ -39,76 +81,105 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   bopt.fps = fps;
   bopt.idle = options.idle;
   bopt.seed = options.seed;
-  CharacterFrame cf(character, lexicon, bopt);
-  const character::Rig& rig = cf.rig();
-  std::vector<Program> mine;
-  std::vector<double> gaze_shifts;
-  for (const Program& p : run.programs) {
-    if (p.character != 0) continue;
-    mine.push_back(p);
-    if (p.kind == ProgramKind::Gaze || p.kind == ProgramKind::GazeShift) gaze_shifts.push_back(p.t.start_s);
+  const size_t n = run.characters.size();
+  // Side by side along the characters' common left-right axis, facing the front.
+  const character::Rig rig = character::buildRig(character);
+  const float spacing = 0.9f * rig.height_m / 1.7f;
+  std::vector<glm::vec3> at(n);
+  for (size_t k = 0; k < n; ++k) at[k] = glm::vec3((static_cast<float>(n - 1) * 0.5f - static_cast<float>(k)) * spacing, 0.0f, 0.0f);
+  std::vector<CharacterFrame> cfs;
+  cfs.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    bopt.seed = options.seed + k;
+    cfs.emplace_back(character, lexicon, bopt);
+    CharacterTrack track;
+    track.id = run.characters[k];
+    FacePlan face = facePlanFor(run, static_cast<int>(k), out.duration_s, options.seed, options.idle, &track.visemes);
+    cfs.back().setPlan(programsFor(run, static_cast<int>(k), at[k]), std::move(face));
+    out.tracks.push_back(std::move(track));
   }
-  FacePlan face;
-  for (const FaceItem& f : run.faces)
-    if (f.character == 0) face.programs.push_back(f.program);
-  std::vector<face::VisemeKey> keys;
-  for (const SpeechProgram& sp : run.speeches) {
-    if (sp.character != 0) continue;
-    keys.clear();
-    face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
-    for (const auto& k : keys) {
-      if (k.start_s >= sp.cut_s) break;
-      face::VisemeKey kk = k;
-      kk.end_s = std::min(kk.end_s, sp.cut_s);
-      face.visemes.push_back(kk);
-    }
+  std::vector<int> joint_offset(n, 0), mesh_offset(n, 0);
+  if (n > 1) {
+    std::vector<character::Placement> placements(n);
+    for (size_t k = 0; k < n; ++k) placements[k] = {run.characters[k], rig.frame * at[k], 0.0f};
+    out.combined = character::combineCopies(character, placements);
+    joint_offset = out.combined->joint_offset;
+    mesh_offset = out.combined->mesh_offset;
   }
-  std::stable_sort(face.visemes.begin(), face.visemes.end(), [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
-  // Overlapping speeches of one character: a later key starts no earlier than the previous ends.
-  for (size_t i = 1; i < face.visemes.size(); ++i)
-    face.visemes[i].start_s = std::max(face.visemes[i].start_s, face.visemes[i - 1].start_s);
-  for (const auto& k : face.visemes)
-    if (k.viseme != face::Viseme::sil) out.visemes.push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
-  std::sort(gaze_shifts.begin(), gaze_shifts.end());
-  if (options.idle) face::planBlinks(out.duration_s, options.seed, gaze_shifts, face.blinks);
-  cf.setPlan(std::move(mine), std::move(face));
 
   character::Animation& anim = out.animation;
   anim.fps = fps;
   anim.frames = frames;
-  out.humanoid_joints.assign(character::kHumanBoneCount, -1);
-  for (int b = 0; b < character::kHumanBoneCount; ++b) {
-    const int j = rig.bone[static_cast<size_t>(b)];
-    if (j < 0) continue;
-    out.humanoid_joints[static_cast<size_t>(b)] = static_cast<int>(anim.joints.size());
-    anim.joints.push_back(j);
+  for (size_t k = 0; k < n; ++k) {
+    CharacterTrack& track = out.tracks[k];
+    track.humanoid_joints.assign(character::kHumanBoneCount, -1);
+    for (int b = 0; b < character::kHumanBoneCount; ++b) {
+      const int j = rig.bone[static_cast<size_t>(b)];
+      if (j < 0) continue;
+      track.humanoid_joints[static_cast<size_t>(b)] = static_cast<int>(anim.joints.size());
+      anim.joints.push_back(j + joint_offset[k]);
+    }
+    if (const int hips = rig.joint(character::HumanBone::hips); hips >= 0) {
+      if (k == 0) {
+        anim.translation_joint = hips + joint_offset[k];
+        anim.translations.reserve(frames);
+      } else {
+        track.hips_translation = static_cast<int>(anim.more_translations.size());
+        anim.more_translations.push_back({hips + joint_offset[k], {}});
+        anim.more_translations.back().values.reserve(frames);
+      }
+    }
+    for (const auto& [mesh, first] : cfs[k].meshOffsets()) {
+      track.morph_tracks.push_back(static_cast<int>(anim.morphs.size()));
+      character::MeshWeightTrack m;
+      m.mesh = mesh + mesh_offset[k];
+      m.weights.reserve(frames * character.meshes[static_cast<size_t>(mesh)].target_names.size());
+      anim.morphs.push_back(std::move(m));
+    }
   }
-  anim.translation_joint = rig.joint(character::HumanBone::hips);
+  out.humanoid_joints = out.tracks[0].humanoid_joints;
+  out.visemes = out.tracks[0].visemes;
   anim.rotations.reserve(frames * anim.joints.size());
-  if (anim.translation_joint >= 0) anim.translations.reserve(frames);
-  for (const auto& [mesh, first] : cf.meshOffsets()) {
-    character::MeshWeightTrack track;
-    track.mesh = mesh;
-    track.weights.reserve(frames * character.meshes[static_cast<size_t>(mesh)].target_names.size());
-    anim.morphs.push_back(std::move(track));
-  }
 
   std::vector<body::Transform> local(rig.skeleton.rest_local.size());
+  std::vector<glm::vec3> heads(n, glm::vec3(0.0f, 1.6f, 0.0f)), seen(n);
   for (size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / fps;
-    cf.frame(t);
-    character::toLocal(rig, cf.pose(), local);
-    for (int j : anim.joints) anim.rotations.push_back(local[static_cast<size_t>(j)].rotation);
-    if (anim.translation_joint >= 0) anim.translations.push_back(local[static_cast<size_t>(anim.translation_joint)].translation);
-    const std::span<const float> weights = cf.morphWeights();
-    for (size_t m = 0; m < anim.morphs.size(); ++m) {
-      const uint32_t first = cf.meshOffsets()[m].second;
-      const size_t n = character.meshes[static_cast<size_t>(anim.morphs[m].mesh)].target_names.size();
-      anim.morphs[m].weights.insert(anim.morphs[m].weights.end(), weights.begin() + first, weights.begin() + first + static_cast<long>(n));
+    for (size_t k = 0; k < n; ++k) {
+      // The others' heads, in this character's frame (from the previous frame).
+      if (n > 1) {
+        for (size_t j = 0; j < n; ++j) seen[j] = heads[j] + at[j] - at[k];
+        cfs[k].setCharacterHeads(seen);
+      }
+      cfs[k].frame(t);
+      heads[k] = cfs[k].body().headPosition();
+      character::toLocal(rig, cfs[k].pose(), local);
+      for (int b = 0; b < character::kHumanBoneCount; ++b) {
+        const int j = rig.bone[static_cast<size_t>(b)];
+        if (j >= 0) anim.rotations.push_back(local[static_cast<size_t>(j)].rotation);
+      }
+      if (const int hips = rig.joint(character::HumanBone::hips); hips >= 0) {
+        const glm::vec3 v = local[static_cast<size_t>(hips)].translation;
+        if (k == 0) anim.translations.push_back(v);
+        else anim.more_translations[static_cast<size_t>(out.tracks[k].hips_translation)].values.push_back(v);
+      }
+      const std::span<const float> weights = cfs[k].morphWeights();
+      for (size_t m = 0; m < cfs[k].meshOffsets().size(); ++m) {
+        const auto [mesh, first] = cfs[k].meshOffsets()[m];
+        const size_t count = character.meshes[static_cast<size_t>(mesh)].target_names.size();
+        auto& w = anim.morphs[static_cast<size_t>(out.tracks[k].morph_tracks[m])].weights;
+        w.insert(w.end(), weights.begin() + first, weights.begin() + first + static_cast<long>(count));
+      }
     }
-    if (options.progress && (f % 64 == 0 || f + 1 == frames)) options.progress(static_cast<double>(f + 1) / static_cast<double>(frames), options.progress_user);
+    if (options.progress && (f % 64 == 0 || f + 1 == frames))
+      options.progress(static_cast<double>(f + 1) / static_cast<double>(frames), options.progress_user);
   }
-  if (const auto missing = cf.missingChannels(); !missing.empty()) {
+  std::vector<uint16_t> missing;
+  for (const auto& cf : cfs)
+    for (uint16_t c : cf.missingChannels())
+      if (std::find(missing.begin(), missing.end(), c) == missing.end()) missing.push_back(c);
+  if (!missing.empty()) {
+    std::sort(missing.begin(), missing.end());
     std::string names;
     for (uint16_t c : missing) {
       if (!names.empty()) names += ", ";

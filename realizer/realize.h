@@ -4,15 +4,18 @@
 // Frame i is at i / fps seconds of the realizer clock.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "character/animation.h"
 #include "character/character.h"
+#include "character/combine.h"
 #include "character/rig.h"
 #include "markup/diagnostics.h"
 #include "realizer/behaviors/compile.h"
 #include "realizer/behaviors/gesture_lexicon.h"
+#include "realizer/frame/character_frame.h"
 #include "scheduler/plan.h"
 #include "scheduler/scene.h"
 
@@ -36,14 +39,39 @@ struct VisemeEvent {
   std::string viseme;  // Oculus name: sil, PP, FF, ..., ou
 };
 
-struct Realized {
-  character::Animation animation;            // the character's joints, hips translation, morph weights
-  std::vector<int> humanoid_joints;          // per humanoid bone (kHumanBoneCount), its index in animation.joints or -1
+// One character of the run in the animation.
+struct CharacterTrack {
+  std::string id;
+  std::vector<int> humanoid_joints;  // per humanoid bone (kHumanBoneCount): index into animation.joints, -1 = absent
+  std::vector<int> morph_tracks;     // indices into animation.morphs
+  int hips_translation = -1;         // -1: animation.translations; k: animation.more_translations[k]
   std::vector<VisemeEvent> visemes;
+};
+
+struct Realized {
+  character::Animation animation;            // every character's joints, hips translation, morph weights
+  // Several characters: the file holds one placed copy of the character per id.
+  std::optional<character::CombinedCharacter> combined;
+  std::vector<CharacterTrack> tracks;        // one per character, in order of first appearance
+  std::vector<int> humanoid_joints;          // the first character's (tracks[0].humanoid_joints)
+  std::vector<VisemeEvent> visemes;          // the first character's
   double duration_s = 0.0;
   int realized = 0;                          // behaviours realized
   std::vector<std::string> characters;
+
+  // The character the GLB is written with: the copies when there are several, else `one`.
+  const character::Character& fileCharacter(const character::Character& one) const {
+    return combined ? combined->character : one;
+  }
 };
+
+// The programs of character `index` of a compiled run, targets moved into that character's
+// frame (a character placed at `position_m` in the scene).
+std::vector<Program> programsFor(const CompiledRun& run, int index, const glm::vec3& position_m);
+// The face plan of character `index`: its face programs, the visemes of its speeches (also
+// appended to `out_visemes` when given) and, with idle, its blinks over duration_s.
+FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint64_t seed, bool idle,
+                     std::vector<VisemeEvent>* out_visemes);
 
 // Realizes every started plan on `character`. Problems (a lexeme read as another, a behaviour
 // nothing can realize) are reported into `diagnostics` as warnings. Empty plans give one frame.

@@ -127,14 +127,13 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
       };
       auto target = [&](const markup::Param* param) -> bool {
         if (!param) return false;
-        auto it = scene.targets.find(param->text);
-        if (it == scene.targets.end()) {
-          // A name in the scene's character list resolves later (another character's head).
-          auto c = std::find(run.characters.begin(), run.characters.end(), param->text);
-          if (c == run.characters.end()) return false;
+        // Another character of the run: its head, followed frame by frame.
+        if (auto c = std::find(run.characters.begin(), run.characters.end(), param->text); c != run.characters.end()) {
           p.target_character = static_cast<int>(c - run.characters.begin());
           return true;
         }
+        auto it = scene.targets.find(param->text);
+        if (it == scene.targets.end()) return false;
         p.target = glm::vec3(static_cast<float>(it->second[0]), static_cast<float>(it->second[1]), static_cast<float>(it->second[2]));
         return true;
       };

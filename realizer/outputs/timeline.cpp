@@ -37,19 +37,18 @@ void string(std::string& out, std::string_view s) {
 
 }  // namespace
 
-std::string timelineJson(const Realized& r, const character::Character& character, const std::vector<FeedbackEvent>& feedback) {
+namespace {
+
+// "bones":{...},"morphs":{...},"visemes":[...] of one character.
+void characterParts(std::string& out, const Realized& r, const CharacterTrack& track, const character::Character& one) {
   const auto& a = r.animation;
-  std::string out;
-  out.reserve(a.rotations.size() * 40 + 4096);
-  out += "{\"anima\":\"timeline/1\",\"fps\":";
-  number(out, a.fps);
-  out += ",\"duration\":";
-  number(out, r.duration_s);
-  out += ",\"bones\":{";
-  bool first = true;
   const size_t nj = a.joints.size();
+  const std::vector<glm::vec3>& hips = track.hips_translation < 0 ? a.translations
+                                                                  : a.more_translations[static_cast<size_t>(track.hips_translation)].values;
+  out += "\"bones\":{";
+  bool first = true;
   for (int b = 0; b < character::kHumanBoneCount; ++b) {
-    const int k = r.humanoid_joints.empty() ? -1 : r.humanoid_joints[static_cast<size_t>(b)];
+    const int k = track.humanoid_joints.empty() ? -1 : track.humanoid_joints[static_cast<size_t>(b)];
     if (k < 0) continue;
     if (!first) out += ',';
     first = false;
@@ -63,10 +62,10 @@ std::string timelineJson(const Realized& r, const character::Character& characte
       out += ']';
     }
     out += "]";
-    if (a.translation_joint >= 0 && a.joints[static_cast<size_t>(k)] == a.translation_joint) {
+    if (b == static_cast<int>(character::HumanBone::hips) && hips.size() == a.frames) {
       out += ",\"translation\":[";
       for (size_t f = 0; f < a.frames; ++f) {
-        const glm::vec3& v = a.translations[f];
+        const glm::vec3& v = hips[f];
         if (f) out += ',';
         out += '[';
         number(out, v.x), out += ',', number(out, v.y), out += ',', number(out, v.z);
@@ -77,15 +76,17 @@ std::string timelineJson(const Realized& r, const character::Character& characte
     out += '}';
   }
   out += "},\"morphs\":{";
-  // Per target name, the largest weight over the meshes that have it.
+  // Per target name, the largest weight over the character's meshes that have it.
   std::map<std::string, std::vector<float>> morphs;
-  for (const auto& track : a.morphs) {
-    const auto& mesh = character.meshes[static_cast<size_t>(track.mesh)];
+  const character::Character& file = r.fileCharacter(one);
+  for (int t_index : track.morph_tracks) {
+    const auto& m = a.morphs[static_cast<size_t>(t_index)];
+    const auto& mesh = file.meshes[static_cast<size_t>(m.mesh)];
     const size_t nt = mesh.target_names.size();
     for (size_t t = 0; t < nt; ++t) {
       auto& w = morphs[mesh.target_names[t]];
       if (w.empty()) w.assign(a.frames, 0.0f);
-      for (size_t f = 0; f < a.frames; ++f) w[f] = std::max(w[f], track.weights[f * nt + t]);
+      for (size_t f = 0; f < a.frames; ++f) w[f] = std::max(w[f], m.weights[f * nt + t]);
     }
   }
   first = true;
@@ -101,15 +102,42 @@ std::string timelineJson(const Realized& r, const character::Character& characte
     out += ']';
   }
   out += "},\"visemes\":[";
-  for (size_t i = 0; i < r.visemes.size(); ++i) {
+  for (size_t i = 0; i < track.visemes.size(); ++i) {
     if (i) out += ',';
     out += "{\"time\":";
-    number(out, r.visemes[i].time_s);
+    number(out, track.visemes[i].time_s);
     out += ",\"viseme\":";
-    string(out, r.visemes[i].viseme);
+    string(out, track.visemes[i].viseme);
     out += '}';
   }
-  out += "],\"feedback\":[";
+  out += "]";
+}
+
+}  // namespace
+
+std::string timelineJson(const Realized& r, const character::Character& character, const std::vector<FeedbackEvent>& feedback) {
+  const auto& a = r.animation;
+  std::string out;
+  out.reserve(a.rotations.size() * 40 + 4096);
+  out += "{\"anima\":\"timeline/1\",\"fps\":";
+  number(out, a.fps);
+  out += ",\"duration\":";
+  number(out, r.duration_s);
+  out += ',';
+  if (r.tracks.size() == 1) {
+    characterParts(out, r, r.tracks[0], character);
+  } else {
+    out += "\"characters\":{";
+    for (size_t k = 0; k < r.tracks.size(); ++k) {
+      if (k) out += ',';
+      string(out, r.tracks[k].id);
+      out += ":{";
+      characterParts(out, r, r.tracks[k], character);
+      out += '}';
+    }
+    out += '}';
+  }
+  out += ",\"feedback\":[";
   for (size_t i = 0; i < feedback.size(); ++i) {
     if (i) out += ',';
     out += "{\"time\":";
