@@ -9,6 +9,38 @@
 
 namespace anima::realizer {
 
+CharacterPlan planCharacter(const CompiledRun& run, int character, double duration_s, bool idle, uint64_t seed) {
+  CharacterPlan plan;
+  std::vector<double> gaze_shifts;
+  for (const Program& p : run.programs) {
+    if (p.character != character) continue;
+    plan.programs.push_back(p);
+    if (p.kind == ProgramKind::Gaze || p.kind == ProgramKind::GazeShift) gaze_shifts.push_back(p.t.start_s);
+  }
+  FacePlan& face = plan.face;
+  for (const FaceItem& f : run.faces)
+    if (f.character == character) face.programs.push_back(f.program);
+  std::vector<face::VisemeKey> keys;
+  for (const SpeechProgram& sp : run.speeches) {
+    if (sp.character != character) continue;
+    keys.clear();
+    face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
+    for (const auto& k : keys) {
+      if (k.start_s >= sp.cut_s) break;
+      face::VisemeKey kk = k;
+      kk.end_s = std::min(kk.end_s, sp.cut_s);
+      face.visemes.push_back(kk);
+    }
+  }
+  std::stable_sort(face.visemes.begin(), face.visemes.end(), [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
+  // Overlapping speeches of one character: a later key starts no earlier than the previous ends.
+  for (size_t i = 1; i < face.visemes.size(); ++i)
+    face.visemes[i].start_s = std::max(face.visemes[i].start_s, face.visemes[i - 1].start_s);
+  std::sort(gaze_shifts.begin(), gaze_shifts.end());
+  if (idle) face::planBlinks(duration_s, seed, gaze_shifts, face.blinks);
+  return plan;
+}
+
 Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character::Character& character,
                  const RealizeOptions& options, markup::Diagnostics& diagnostics) {
   Realized out;
@@ -41,37 +73,10 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   bopt.seed = options.seed;
   CharacterFrame cf(character, lexicon, bopt);
   const character::Rig& rig = cf.rig();
-  std::vector<Program> mine;
-  std::vector<double> gaze_shifts;
-  for (const Program& p : run.programs) {
-    if (p.character != 0) continue;
-    mine.push_back(p);
-    if (p.kind == ProgramKind::Gaze || p.kind == ProgramKind::GazeShift) gaze_shifts.push_back(p.t.start_s);
-  }
-  FacePlan face;
-  for (const FaceItem& f : run.faces)
-    if (f.character == 0) face.programs.push_back(f.program);
-  std::vector<face::VisemeKey> keys;
-  for (const SpeechProgram& sp : run.speeches) {
-    if (sp.character != 0) continue;
-    keys.clear();
-    face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
-    for (const auto& k : keys) {
-      if (k.start_s >= sp.cut_s) break;
-      face::VisemeKey kk = k;
-      kk.end_s = std::min(kk.end_s, sp.cut_s);
-      face.visemes.push_back(kk);
-    }
-  }
-  std::stable_sort(face.visemes.begin(), face.visemes.end(), [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
-  // Overlapping speeches of one character: a later key starts no earlier than the previous ends.
-  for (size_t i = 1; i < face.visemes.size(); ++i)
-    face.visemes[i].start_s = std::max(face.visemes[i].start_s, face.visemes[i - 1].start_s);
-  for (const auto& k : face.visemes)
+  CharacterPlan plan = planCharacter(run, 0, out.duration_s, options.idle, options.seed);
+  for (const auto& k : plan.face.visemes)
     if (k.viseme != face::Viseme::sil) out.visemes.push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
-  std::sort(gaze_shifts.begin(), gaze_shifts.end());
-  if (options.idle) face::planBlinks(out.duration_s, options.seed, gaze_shifts, face.blinks);
-  cf.setPlan(std::move(mine), std::move(face));
+  cf.setPlan(std::move(plan.programs), std::move(plan.face));
 
   character::Animation& anim = out.animation;
   anim.fps = fps;

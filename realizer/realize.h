@@ -13,6 +13,7 @@
 #include "markup/diagnostics.h"
 #include "realizer/behaviors/compile.h"
 #include "realizer/behaviors/gesture_lexicon.h"
+#include "realizer/frame/character_frame.h"
 #include "scheduler/plan.h"
 #include "scheduler/scene.h"
 
@@ -44,6 +45,16 @@ struct Realized {
   int realized = 0;                          // behaviours realized
   std::vector<std::string> characters;
 };
+
+// What one character of a compiled run does: its programs (plan order) and its face plan (face
+// programs, viseme keys from its speeches cut where a speech is interrupted, and, when idle, blinks
+// over [0, duration_s] from `seed`), ready for CharacterFrame::setPlan. realize() uses it for
+// character 0; a live session or a benchmark builds one per character.
+struct CharacterPlan {
+  std::vector<Program> programs;
+  FacePlan face;
+};
+CharacterPlan planCharacter(const CompiledRun& run, int character, double duration_s, bool idle, uint64_t seed);
 
 // Realizes every started plan on `character`. Problems (a lexeme read as another, a behaviour
 // nothing can realize) are reported into `diagnostics` as warnings. Empty plans give one frame.
