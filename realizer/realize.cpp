@@ -51,6 +51,10 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
   return face;
 }
 
+CharacterPlan planCharacter(const CompiledRun& run, int index, double duration_s, bool idle, uint64_t seed) {
+  return {programsFor(run, index, glm::vec3(0.0f)), facePlanFor(run, index, duration_s, seed, idle, nullptr)};
+}
+
 Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character::Character& character,
                  const RealizeOptions& options, markup::Diagnostics& diagnostics) {
   Realized out;

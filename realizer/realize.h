@@ -73,6 +73,14 @@ std::vector<Program> programsFor(const CompiledRun& run, int index, const glm::v
 FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint64_t seed, bool idle,
                      std::vector<VisemeEvent>* out_visemes);
 
+// Both, for a character at the scene's origin, ready for CharacterFrame::setPlan (a live session
+// or a benchmark builds one per character).
+struct CharacterPlan {
+  std::vector<Program> programs;
+  FacePlan face;
+};
+CharacterPlan planCharacter(const CompiledRun& run, int index, double duration_s, bool idle, uint64_t seed);
+
 // Realizes every started plan on `character`. Problems (a lexeme read as another, a behaviour
 // nothing can realize) are reported into `diagnostics` as warnings. Empty plans give one frame.
 Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character::Character& character,
