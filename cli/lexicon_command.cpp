@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "face/expressions.h"
 #include "markup/behavior_types.h"
+#include "realizer/behaviors/gesture_lexicon.h"
 #include "markup/vocabulary.h"
 #include "scheduler/lexicon.h"
 #include "scheduler/scene.h"
@@ -61,6 +63,24 @@ int lexicon(bool json) {
   for (const auto& v : markup::readerVocabulary())
     vocab.push_back({{"language", v.language}, {"kind", v.kind}, {"name", v.name}, {"mapsTo", v.maps_to}, {"notes", v.notes}});
 
+  // What the realizer draws from: its gestures (realizer/data/gestures.json) and face expressions.
+  const auto& gestures = realizer::GestureLexicon::builtIn();
+  auto& forms = root["gestures"] = nlohmann::ordered_json::array();
+  for (const auto& [name, form] : gestures.forms())
+    forms.push_back({{"lexeme", name}, {"hands", form.hands == realizer::Hands::Both ? "BOTH" : "ONE"},
+                     {"strokePoses", form.right.stroke.size()}, {"description", form.description}});
+  auto& aliases = root["gestureAliases"] = nlohmann::ordered_json::object();
+  for (const auto& [name, to] : gestures.aliases()) aliases[name] = to;
+  auto& expressions = root["expressions"] = nlohmann::ordered_json::array();
+  for (const auto& e : face::expressions()) {
+    nlohmann::ordered_json aus = nlohmann::ordered_json::array();
+    for (const auto& a : e.aus)
+      aus.push_back({{"au", a.au}, {"side", a.side == face::Side::Left ? "LEFT" : a.side == face::Side::Right ? "RIGHT" : "BOTH"},
+                     {"intensity", a.intensity01}});
+    expressions.push_back({{"lexeme", std::string(e.name)}, {"category", std::string(e.category)}, {"aus", aus},
+                           {"description", std::string(e.description)}});
+  }
+
   if (json) {
     std::cout << root.dump(2) << '\n';
     return 0;
@@ -83,6 +103,20 @@ int lexicon(bool json) {
   for (const auto& v : markup::readerVocabulary())
     std::cout << "  " << std::setw(7) << v.language << std::setw(10) << v.kind << std::setw(24) << v.name << " -> "
               << v.maps_to << (v.notes.empty() ? "" : "  (") << v.notes << (v.notes.empty() ? "" : ")") << '\n';
+  std::cout << "\nGestures the realizer draws (gesture lexemes; mode LEFT_HAND/RIGHT_HAND/BOTH_HANDS):\n";
+  for (const auto& [name, form] : gestures.forms())
+    std::cout << "  " << std::setw(14) << name << std::setw(6) << (form.hands == realizer::Hands::Both ? "both" : "one")
+              << form.description << '\n';
+  std::cout << "\nOther gesture names read as one of these (and names made of their parts, e.g. GREET_GES_R):\n ";
+  for (const auto& [name, to] : gestures.aliases()) std::cout << ' ' << name << "->" << to;
+  std::cout << "\n\nFace expressions (faceLexeme lexemes; FACS action units at intensity 0..1):\n";
+  for (const auto& e : face::expressions()) {
+    std::cout << "  " << std::setw(26) << e.name << std::setw(16) << e.category;
+    for (const auto& a : e.aus)
+      std::cout << "AU" << static_cast<int>(a.au) << (a.side == face::Side::Left ? "L" : a.side == face::Side::Right ? "R" : "")
+                << '@' << std::setprecision(2) << a.intensity01 << ' ';
+    std::cout << " " << e.description << '\n';
+  }
   return 0;
 }
 

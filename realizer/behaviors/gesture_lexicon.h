@@ -75,6 +75,7 @@ class GestureLexicon {
 
   const ArmPose& rest() const { return rest_; }
   const std::map<std::string, GestureForm, std::less<>>& forms() const { return forms_; }
+  const std::map<std::string, std::string, std::less<>>& aliases() const { return aliases_; }
 
  private:
   ArmPose rest_;
