@@ -97,6 +97,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/realizer/data/gestures.json ANIMA_GESTURES
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/realizer/data/gestures_data.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/gestures_data.cpp @ONLY)
 target_sources(anima_realizer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/gestures_data.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/realizer/data/gestures.json)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})

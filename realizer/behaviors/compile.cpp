@@ -210,9 +210,27 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
         case BehaviorType::PostureShift: {
           p.kind = beh.type == BehaviorType::Posture ? ProgramKind::Posture : ProgramKind::PostureShift;
           const markup::Param* stance = beh.param("stance");
-          const std::string_view s = stance ? std::string_view(stance->text) : std::string_view("STANDING");
-          p.stance = s.find("SIT") != std::string_view::npos ? Stance::Sitting
-                     : s.find("KNEEL") != std::string_view::npos ? Stance::Kneeling : Stance::Standing;
+          const std::string_view st = stance ? std::string_view(stance->text) : std::string_view("STANDING");
+          auto in = [&](std::string_view part) { return st.find(part) != std::string_view::npos; };
+          p.stance = in("SIT") ? Stance::Sitting : in("CROUCH") || in("SQUAT") ? Stance::Crouching
+                     : in("KNEEL") ? Stance::Kneeling : in("LY") || in("LIE") ? Stance::Lying : Stance::Standing;
+          // Pose parts: pose.ARMS / pose.LEFT_ARM / ... = lexeme (markup/bml_behaviors.cpp).
+          for (const auto& param : beh.params) {
+            if (param.name.rfind("pose.", 0) != 0) continue;
+            const std::string_view part = std::string_view(param.name).substr(5);
+            const std::string_view lex = param.text;
+            if (lex == "LEANING_FORWARD") p.lean_rad = 10.0f * kDeg;
+            else if (lex == "LEANING_BACKWARD") p.lean_rad = -8.0f * kDeg;
+            else if (lex == "LEGS_OPEN") p.legs_open = true;
+            else if (lex == "LEGS_NEUTRAL" || lex == "LEGS_CROSSED") {
+              if (lex == "LEGS_CROSSED") warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "posture " + beh.id + ": LEGS_CROSSED is realized as LEGS_NEUTRAL");
+            } else if (const PostureArms* arms = lexicon.posture(lex)) {
+              if (part != "LEFT_ARM") p.posture_arms[0] = arms;
+              if (part != "RIGHT_ARM") p.posture_arms[1] = arms;
+            } else {
+              warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "posture " + beh.id + ": no pose " + std::string(lex) + "; the part keeps its pose");
+            }
+          }
           break;
         }
         case BehaviorType::Locomotion:

@@ -200,6 +200,22 @@ std::optional<std::string> GestureLexicon::merge(std::string_view text) {
     if (!forms[name].description.empty()) copy.description = forms[name].description;
     forms[name] = std::move(copy);
   }
+  std::map<std::string, PostureArms, std::less<>> postures = postures_;
+  if (doc.contains("postures")) {
+    if (!doc["postures"].is_object()) return std::string("postures: expected an object");
+    for (const auto& [name, v] : doc["postures"].items()) {
+      const std::string where = "postures." + name;
+      if (!v.is_object() || !v.contains("right")) return where + ": expected {\"right\": POSE}";
+      PostureArms arms;
+      if (!r.pose(v["right"], where + ".right", shapes, arms.right)) return r.error;
+      if (v.contains("left")) {
+        ArmPose left;
+        if (!r.pose(v["left"], where + ".left", shapes, left)) return r.error;
+        arms.left = left;
+      }
+      postures[upper(name)] = arms;
+    }
+  }
   std::map<std::string, std::string, std::less<>> aliases = aliases_;
   if (doc.contains("aliases")) {
     if (!doc["aliases"].is_object()) return std::string("aliases: expected an object");
@@ -211,6 +227,7 @@ std::optional<std::string> GestureLexicon::merge(std::string_view text) {
     }
   }
   rest_ = rest;
+  postures_ = std::move(postures);
   shapes_ = std::move(shapes);
   forms_ = std::move(forms);
   aliases_ = std::move(aliases);

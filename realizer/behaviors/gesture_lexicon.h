@@ -58,6 +58,12 @@ struct GestureMatch {
   int hand = 0;                       // -1 left, +1 right, 0 as the mode says
 };
 
+// The arms of a posture pose part (ARMS_CROSSED, ...): right-arm space, left mirrored.
+struct PostureArms {
+  ArmPose right;
+  std::optional<ArmPose> left;
+};
+
 class GestureLexicon {
  public:
   // The built-in lexicon (parsed once, thread-safe).
@@ -74,6 +80,10 @@ class GestureLexicon {
   GestureMatch resolve(std::string_view name) const;
 
   const ArmPose& rest() const { return rest_; }
+  const PostureArms* posture(std::string_view upper_lexeme) const {
+    auto it = postures_.find(upper_lexeme);
+    return it == postures_.end() ? nullptr : &it->second;
+  }
   const std::map<std::string, GestureForm, std::less<>>& forms() const { return forms_; }
   const std::map<std::string, std::string, std::less<>>& aliases() const { return aliases_; }
 
@@ -82,6 +92,7 @@ class GestureLexicon {
   std::map<std::string, std::array<float, 5>> shapes_;  // hand shapes by name: finger curls (deg)
   std::map<std::string, GestureForm, std::less<>> forms_;
   std::map<std::string, std::string, std::less<>> aliases_;
+  std::map<std::string, PostureArms, std::less<>> postures_;
 };
 
 }  // namespace anima::realizer

@@ -29,7 +29,7 @@ struct PhaseTimes {
 
 enum class GazeInfluence : uint8_t { Auto, Eyes, Neck, Shoulder, Waist, Whole };
 enum class HeadMotion : uint8_t { Nod, Shake, Tilt, TiltLeft, TiltRight, TurnLeft, TurnRight, TurnUp, TurnDown, Toss, Wiggle, Waggle, Orient };
-enum class Stance : uint8_t { Standing, Sitting, Kneeling };
+enum class Stance : uint8_t { Standing, Sitting, Crouching, Kneeling, Lying };
 
 struct Program {
   ProgramKind kind = ProgramKind::Gesture;
@@ -67,7 +67,9 @@ struct Program {
 
   // Posture
   Stance stance = Stance::Standing;
-  const ArmPose* posture_arms = nullptr;  // an arms pose part (right-arm space), mirrored for the left
+  const PostureArms* posture_arms[2] = {nullptr, nullptr};  // pose part per arm (0 right, 1 left); null: neutral
+  float lean_rad = 0;     // LEANING_FORWARD (+) / LEANING_BACKWARD (-)
+  bool legs_open = false;
 
   // Face and speech: index into the realizer's face program and viseme tables
   int face = -1;

@@ -396,29 +396,66 @@ glm::vec3 BodyFrame::headMotion(double t) const {
   return sum;
 }
 
-void BodyFrame::restPosture(double t, character::NormalizedPose& pose) {
-  // Stance: the latest posture or postureShift that has started (a posture returns at its end).
-  float sit = 0.0f;
+void BodyFrame::restPosture(double t, character::NormalizedPose& pose, ArmPose (&arm_rest)[2]) {
+  // The posture as parameters, blended program by program in start order: stance weights, lean,
+  // open legs and the arms' rest. A posture returns at its end; a postureShift stays.
+  struct State {
+    float stance[5] = {1, 0, 0, 0, 0};  // Standing, Sitting, Crouching, Kneeling, Lying
+    float lean = 0, open = 0;
+  } cur;
+  arm_rest[0] = arm_rest[1] = lexicon_.rest();
   for (const Program& p : programs_) {
     if (p.t.start_s > t) break;
     if (p.kind != ProgramKind::Posture && p.kind != ProgramKind::PostureShift) continue;
-    const float target = p.stance == Stance::Sitting ? 1.0f : 0.0f;
     float w;
     if (p.kind == ProgramKind::PostureShift) w = ease(phase01(t, p.t.start_s, p.t.end_s));
     else if (t < p.t.ready_s) w = ease(phase01(t, p.t.start_s, p.t.ready_s));
     else if (t < p.t.relax_s && t < p.cut_s) w = 1.0f;
     else w = 1.0f - ease(phase01(t, std::min(p.t.relax_s, p.cut_s), std::min(p.t.end_s, p.cut_s + 1.0)));
-    sit = sit + (target - sit) * w;
+    if (w <= 0.0f) continue;
+    for (int k = 0; k < 5; ++k) cur.stance[k] += ((k == static_cast<int>(p.stance) ? 1.0f : 0.0f) - cur.stance[k]) * w;
+    cur.lean += (p.lean_rad - cur.lean) * w;
+    cur.open += ((p.legs_open ? 1.0f : 0.0f) - cur.open) * w;
+    for (int side = 0; side < 2; ++side) {
+      const PostureArms* arms = p.posture_arms[side];
+      const ArmPose& target = !arms ? lexicon_.rest() : (side == 1 && arms->left) ? *arms->left : arms->right;
+      arm_rest[side] = blendPose(arm_rest[side], target, w);
+    }
   }
-  if (sit > 0.0f) {
-    const float knee = 88.0f * kDeg * sit;
-    auto& r = pose.rotation;
-    r[static_cast<size_t>(idx(B::leftUpperLeg))] = glm::angleAxis(-knee, glm::vec3(1, 0, 0));
-    r[static_cast<size_t>(idx(B::rightUpperLeg))] = glm::angleAxis(-knee, glm::vec3(1, 0, 0));
-    r[static_cast<size_t>(idx(B::leftLowerLeg))] = glm::angleAxis(knee, glm::vec3(1, 0, 0));
-    r[static_cast<size_t>(idx(B::rightLowerLeg))] = glm::angleAxis(knee, glm::vec3(1, 0, 0));
-    const float thigh = glm::length(tpose_[static_cast<size_t>(idx(B::leftUpperLeg))] - tpose_[static_cast<size_t>(idx(B::leftLowerLeg))]);
-    pose.hips_offset_m += glm::vec3(0.0f, -thigh * sit, -0.05f * sit);
+  // Per stance: thigh pitch (- forward), knee, foot, hips drop (in leg lengths), spine pitch (+ forward).
+  struct Legs {
+    float thigh_deg, knee_deg, foot_deg, drop, back_m, spine_deg;
+  };
+  static constexpr Legs kStances[5] = {
+      {0, 0, 0, 0, 0, 0}, {-88, 88, 0, 0.5f, 0.05f, 0}, {-105, 130, -20, 0.45f, 0.1f, 22}, {0, 90, 55, 0.5f, 0, 0},
+      {0, 0, 0, 0, 0, 0}};
+  const float leg = glm::length(tpose_[static_cast<size_t>(idx(B::leftUpperLeg))] - tpose_[static_cast<size_t>(idx(B::leftFoot))]);
+  float thigh = 0, knee = 0, foot = 0, drop = 0, back = 0, spine = cur.lean;
+  for (int k = 0; k < 5; ++k) {
+    const Legs& l = kStances[k];
+    thigh += cur.stance[k] * l.thigh_deg * kDeg;
+    knee += cur.stance[k] * l.knee_deg * kDeg;
+    foot += cur.stance[k] * l.foot_deg * kDeg;
+    drop += cur.stance[k] * l.drop * leg;
+    back += cur.stance[k] * l.back_m * rig_.height_m / 1.7f;
+    spine += cur.stance[k] * l.spine_deg * kDeg;
+  }
+  auto& r = pose.rotation;
+  const float open = 6.0f * kDeg * cur.open;
+  r[static_cast<size_t>(idx(B::leftUpperLeg))] = glm::angleAxis(open, glm::vec3(0, 0, 1)) * glm::angleAxis(thigh, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::rightUpperLeg))] = glm::angleAxis(-open, glm::vec3(0, 0, 1)) * glm::angleAxis(thigh, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::leftLowerLeg))] = glm::angleAxis(knee, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::rightLowerLeg))] = glm::angleAxis(knee, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::leftFoot))] = glm::angleAxis(foot, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::rightFoot))] = glm::angleAxis(foot, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::spine))] = glm::angleAxis(0.5f * spine, glm::vec3(1, 0, 0));
+  r[static_cast<size_t>(idx(B::chest))] = glm::angleAxis(0.5f * spine, glm::vec3(1, 0, 0));
+  pose.hips_offset_m += glm::vec3(0.0f, -drop, -back);
+  if (const float lie = cur.stance[4]; lie > 0.0f) {
+    // On the back: the body turns about the hips, which come down near the floor.
+    const float hips_y = tpose_[static_cast<size_t>(idx(B::hips))].y;
+    r[static_cast<size_t>(idx(B::hips))] = glm::angleAxis(-90.0f * kDeg * lie, glm::vec3(1, 0, 0));
+    pose.hips_offset_m += glm::vec3(0.0f, -(hips_y - 0.12f * rig_.height_m / 1.7f) * lie, 0.0f);
   }
 }
 
@@ -706,13 +743,14 @@ void BodyFrame::clampLimits(character::NormalizedPose& pose) const {
 void BodyFrame::frame(double t) {
   character::NormalizedPose& pose = target_;
   pose = character::NormalizedPose();
-  restPosture(t, pose);
+  ArmPose arm_rest[2];
+  restPosture(t, pose, arm_rest);
   float gait = 0.0f;
   locomotion(t, pose, gait);
   // Arms: rest (lexicon) unless a behaviour owns them.
   forward(pose, base_fk_);
   for (int side = 0; side < 2; ++side) {
-    const ArmPose a = armTarget(side, t, lexicon_.rest(), base_fk_);
+    const ArmPose a = armTarget(side, t, arm_rest[side], base_fk_);
     // Walking swings the arms on top of whatever holds them (small, additive).
     const B upper = side == 0 ? B::rightUpperArm : B::leftUpperArm;
     const glm::quat swing = pose.rotation[static_cast<size_t>(idx(upper))];

@@ -92,7 +92,7 @@ class BodyFrame {
                      const HumanoidFk& base_fk) const;
   ArmPose pointingPose(const Program& p, int side, const HumanoidFk& base_fk) const;
   glm::vec3 headMotion(double t) const;
-  void restPosture(double t, character::NormalizedPose& pose);
+  void restPosture(double t, character::NormalizedPose& pose, ArmPose (&arm_rest)[2]);
   void locomotion(double t, character::NormalizedPose& pose, float& out_gait);
   void idle(double t, character::NormalizedPose& pose, float head_free, float gait);
   GazeAngles gazeAnglesFor(const Program& p, const HumanoidFk& base_fk) const;

@@ -239,3 +239,41 @@ TEST_CASE("robotExpressiveMovesItsArmsHeadAndLegs") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("posturePosePartsAndStancesChangeTheRestPoseAndComeBack") {
+  const Sampled s = realizeDefault(bml(R"(<posture id="p1" start="0.2" ready="1.2" relax="2.2" end="3.2"><stance type="STANDING"/><pose part="ARMS" lexeme="ARMS_CROSSED"/></posture>
+      <posture id="p2" start="3.4" ready="4.4" relax="5.0" end="6.0"><stance type="CROUCHING"/></posture>
+      <posture id="p3" start="6.2" ready="7.4" relax="8.0" end="9.2"><stance type="LYING"/></posture>)"));
+  CHECK(s.diagnostics.size() == 0);
+  // Arms crossed: both hands in front of the torso, near the middle.
+  const size_t crossed = s.frameAt(1.8);
+  for (B hand : {B::leftHand, B::rightHand}) {
+    const glm::vec3 h = s.relative(crossed, hand, B::chest), rest = s.relative(0, hand, B::chest);
+    CHECK(h.z > 0.03f);               // in front of the spine
+    CHECK(h.y > rest.y + 0.15f);      // raised to the belly
+    CHECK(std::abs(h.x) < 0.15f);     // near the middle, where at rest they hang at the sides
+    CHECK(std::abs(rest.x) > 0.2f);
+  }
+  // Crouching: the hips come well down.
+  CHECK(s.pos(s.frameAt(4.7), B::hips).y < s.pos(0, B::hips).y - 0.3f);
+  // Lying: the trunk is horizontal.
+  const glm::vec3 up = s.rot(s.frameAt(7.7), B::spine) * glm::vec3(0, 1, 0);
+  CHECK(std::abs(up.y) < 0.2f);
+  // And back to standing with the arms at rest at the end.
+  const size_t last = s.frames() - 1;
+  CHECK(std::abs(s.pos(last, B::hips).y - s.pos(0, B::hips).y) < 0.03f);
+  CHECK(glm::length(s.relative(last, B::rightHand, B::chest) - s.relative(0, B::rightHand, B::chest)) < 0.03f);
+}
+
+TEST_CASE("aPostureShiftStaysAndAGestureReturnsToItsArms") {
+  const Sampled s = realizeDefault(bml(R"(<postureShift id="p1" start="0.2" end="1.2"><stance type="STANDING"/><pose part="ARMS" lexeme="ARMS_AKIMBO"/></postureShift>
+      <gesture id="g1" lexeme="BEAT" mode="RIGHT_HAND" start="2.0"/>)"));
+  const glm::vec3 akimbo = s.relative(s.frameAt(1.8), B::rightHand, B::chest);
+  CHECK(glm::length(akimbo - s.relative(0, B::rightHand, B::chest)) > 0.1f);
+  const size_t last = s.frames() - 1;
+  CHECK(glm::length(s.relative(last, B::rightHand, B::chest) - akimbo) < 0.03f);
+}
+
+}  // TEST_SUITE
