@@ -1,12 +1,11 @@
 // `anima perform FILE[@T]... [--realtime]`: BML feedback, one XML element per line, on stdout.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "cli/commands.h"
 #include "cli/run_session.h"
+#include "realizer/clock.h"
 
 namespace anima::cli {
 namespace {
@@ -22,10 +21,9 @@ int perform(const PerformOptions& options) {
   printDiagnostics(*session);
   std::cerr.flush();
   const auto events = session->feedback();
-  const auto t0 = std::chrono::steady_clock::now();
+  const realizer::WallClock clock;
   for (const auto& e : events) {
-    if (options.realtime)
-      std::this_thread::sleep_until(t0 + std::chrono::microseconds(static_cast<long long>(e.time_s * 1e6)));
+    if (options.realtime) clock.waitUntil(e.time_s);
     std::cout << e.line << '\n';
     if (options.realtime) std::cout.flush();
   }
