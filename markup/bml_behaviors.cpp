@@ -303,6 +303,14 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
   return readSyncRefValueRare(ctx, text, pos, own_id, out, behavior_id, ok, error);
 }
 
+// Where the id attribute's name starts (DESIGN.md: a diagnostic points at the attribute at
+// fault); fallback when the element has no id attribute.
+SourcePos idAttributePos(const BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attrs, SourcePos fallback) {
+  for (const AttributeEntry& entry : attrs.all())
+    if (is(entry.name(), "id")) return ctx.src.posOfName(entry.name_data, el);
+  return fallback;
+}
+
 }  // namespace
 
 bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, std::string_view local,
@@ -341,7 +349,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     ctx.rewrite(Rewrite::GeneratedId, beh.pos, "behaviours without id get generated ids (first: \"" + beh.id + "\")");
   } else if (state.ids.contains(beh.id)) {
     if (ctx.dialect != BmlDialect::Mindmakers) {
-      ctx.error(BmlWarning::PARSING_FAILURE, beh.pos,
+      ctx.error(BmlWarning::PARSING_FAILURE, idAttributePos(ctx, el, attrs, beh.pos),
                 "duplicate behaviour id \"" + beh.id + "\"; this one dropped", beh.id);
       if (required) state.required_failed = true;
       list.pop_back();

@@ -54,6 +54,14 @@ constexpr std::array<bool, 256> kIdChars = [] {
 
 bool isIdChar(char c) { return kIdChars[static_cast<unsigned char>(c)]; }
 
+// A '-' at s[p] inside an id: after an id character and before a letter or '_', which cannot
+// start an offset (ids are XML names, which may hold '-').
+bool isIdDash(std::string_view s, size_t p) {
+  if (s[p] != '-' || p == 0 || p + 1 >= s.size() || !isIdChar(s[p - 1])) return false;
+  const char next = s[p + 1];
+  return isIdChar(next) && !(next >= '0' && next <= '9');
+}
+
 // The common form `beh:sync[+|-number]` (ids of letters, digits and '_', nothing else), read in
 // one pass. Returns false, leaving out alone, for anything else, and for an offset out of range
 // (the general parser then says why); when it returns true the general parser would have given
@@ -132,12 +140,14 @@ bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
     return fail(out_error, "sync reference has no sync id (expected beh:sync)");
   }
 
-  // Trailing `sign number`, only to the right of the last ':'.
+  // Trailing `sign number`, only to the right of the last ':'. A '-' directly followed by a
+  // letter or '_' cannot start a number: it belongs to the sync id ("mark-x").
   size_t last_colon = s.rfind(':');
   std::string_view body = s;
   bool has_sign = false;
   for (size_t p = last_colon + 1; p < s.size(); ++p) {
     if (s[p] != '+' && s[p] != '-') continue;
+    if (isIdDash(s, p)) continue;
     has_sign = true;
     double magnitude = 0;
     if (parseUnsigned(s.substr(p + 1), magnitude)) {
@@ -194,8 +204,9 @@ bool parseSyncRef(std::string_view text, SyncRef& out, std::string& out_error) {
     out.behavior = parts[1];
     out.sync = parts[2];
   }
-  if (out.sync.find_first_of("+-") != std::string::npos)
-    return fail(out_error, "'+' or '-' in a sync reference must be followed by a finite number");
+  for (size_t p = 0; p < out.sync.size(); ++p)
+    if ((out.sync[p] == '+' || out.sync[p] == '-') && !isIdDash(out.sync, p))
+      return fail(out_error, "'+' or '-' in a sync reference must be followed by a finite number");
   if (out.block.empty() && out.behavior == "bml" && out.sync == "start" && out.iteration == 0) {
     out.behavior.clear();
     out.sync.clear();

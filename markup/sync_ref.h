@@ -6,9 +6,11 @@
 //              | [ blockId ":" ] behId ":" "stroke" ":" iteration [ sign offset ]
 //
 // White space is allowed around ':' and the sign. Ids may contain '-', '+' and spaces, so a
-// trailing `sign number` is taken from the right of the last ':' only when the number parses;
-// a sign after the last ':' that is not followed by a number makes the reference invalid
-// (`beat1:custom-sync1`, `beh2:end+x`, and, deliberately unlike the reference parser, `beh2:end+`).
+// trailing `sign number` is taken from the right of the last ':' only when the number parses.
+// A '-' between an id character and a letter or '_' is part of the sync id (`say-it:mark-x`,
+// `beat1:custom-sync1`); any other sign after the last ':' that is not followed by a number makes
+// the reference invalid (`beh2:end+x`, `beh2:mark-1x`, and, deliberately unlike the reference
+// parser, `beh2:end+`).
 // `bml:start+t` is the block start, the same as the bare offset `t`.
 
 #include <string>

@@ -123,13 +123,25 @@ TEST_SUITE("markup") {
     CHECK(r.diags.items()[1].pos == SourcePos{3, 28});
   }
 
-  TEST_CASE("duplicateBehaviourIdIsErrorAtTheSecondAndKeepsTheFirst") {
+  TEST_CASE("duplicateBehaviourIdIsErrorAtTheSecondIdAttributeAndKeepsTheFirst") {
     auto r = readString(bml("<head id=\"h1\" lexeme=\"NOD\"/>\n  <head id=\"h1\" lexeme=\"SHAKE\"/>\n<head id=\"h2\" lexeme=\"NOD\" start=\"h1:end\"/>\n"));
     REQUIRE(r.doc.blocks.size() == 1);
     CHECK(r.doc.blocks[0].behaviors.size() == 2);
     CHECK(r.beh("h1")->lexeme == "NOD");
     CHECK(r.beh("h2") != nullptr);
-    checkAt(r.first("PARSING_FAILURE"), Severity::Error, 3, 3);
+    checkAt(r.first("PARSING_FAILURE"), Severity::Error, 3, 9);  // the id attribute, not the '<' at 3:3
+  }
+
+  TEST_CASE("syncIdWithADashIsReferredToWithoutAnInvalidReference") {
+    auto r = readString(bml("<speech id=\"say-it\"><text>Hello <sync id=\"mark-x\"/> there</text></speech>\n"
+                            "<faceLexeme id=\"f1\" lexeme=\"RAISE_BROWS\" attackPeak=\"say-it:mark-x\"/>\n"));
+    CHECK(r.diags.size() == 0);
+    REQUIRE(r.beh("f1") != nullptr);
+    const SyncBinding* b = binding(r.beh("f1"), "attackPeak");
+    REQUIRE(b != nullptr);
+    CHECK(b->ref.behavior == "say-it");
+    CHECK(b->ref.sync == "mark-x");
+    CHECK(b->ref.offset_s == 0.0);
   }
 
   TEST_CASE("gretaDuplicateIdIsRenamedWithAWarningAndReferencesBindToTheFirst") {

@@ -93,9 +93,23 @@ TEST_SUITE("markup") {
 
   TEST_CASE("syncRefRejectsIterationOnAnythingButStroke") { CHECK(rejects("beh1:relax:2")); }
 
+  TEST_CASE("syncRefReadsADashBeforeALetterAsPartOfTheSyncId") {
+    SyncRef a = parsed("say-it:mark-x");
+    CHECK(a.behavior == "say-it");
+    CHECK(a.sync == "mark-x");
+    CHECK(a.offset_s == 0.0);
+    CHECK(parsed("beat1:custom-sync1").sync == "custom-sync1");
+    SyncRef b = parsed("s1:mark-x-0.5");
+    CHECK(b.sync == "mark-x");
+    CHECK(b.offset_s == doctest::Approx(-0.5));
+    CHECK(parsed("bml1:s1:mark_a-b+2").sync == "mark_a-b");
+  }
+
   TEST_CASE("syncRefRejectsSignNotFollowedByNumber") {
-    CHECK(rejects("beat1:custom-sync1"));
     CHECK(rejects("beh2:end+x"));
+    CHECK(rejects("beh2:mark-1x"));
+    CHECK(rejects("beh2:end-"));
+    CHECK(rejects("beh2:end- x"));
     CHECK(rejects("beh2:end+"));  // accepted by OpenBMLParser as sync id "end+"; rejected here (decision)
     CHECK(rejects("beh2:end+-2"));
   }
