@@ -214,7 +214,115 @@ bool startsWithBmlRoot(std::string_view text) {
   return isXmlSpace(tag[4]) || tag[4] == '>' || tag[4] == '/';
 }
 
+bool isNameStart(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':' || c >= 0x80; }
+bool isNameChar(unsigned char c) { return isNameStart(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+
+// End of the construct starting at text[i] ('<'): past "-->", "]]>", "?>" or a DOCTYPE's '>'
+// (after its internal subset), so that what lies inside is not read as markup; i + 1 otherwise.
+size_t skipMarkup(std::string_view text, size_t i) {
+  const auto past = [&](std::string_view end) {
+    const size_t e = text.find(end, i + 2);
+    return e == std::string_view::npos ? text.size() : e + end.size();
+  };
+  const std::string_view rest = text.substr(i);
+  if (rest.starts_with("<!--")) return past("-->");
+  if (rest.starts_with("<![CDATA[")) return past("]]>");
+  if (rest.starts_with("<?")) return past("?>");
+  if (rest.starts_with("<!DOCTYPE")) {
+    const size_t open = text.find_first_of("[>", i);
+    if (open == std::string_view::npos) return text.size();
+    if (text[open] == '>') return open + 1;
+    const size_t close = text.find("]", open);
+    if (close == std::string_view::npos) return text.size();
+    const size_t gt = text.find('>', close);
+    return gt == std::string_view::npos ? text.size() : gt + 1;
+  }
+  return i + 1;
+}
+
 }  // namespace
+
+std::vector<XmlSource::EntityReference> XmlSource::undeclaredEntityReferences(std::string_view text) {
+  std::vector<EntityReference> out;
+  for (size_t i = text.find_first_of("<&"); i < text.size(); i = text.find_first_of("<&", i)) {
+    if (text[i] == '<') {
+      i = skipMarkup(text, i);
+      continue;
+    }
+    size_t k = i + 1;
+    if (k < text.size() && isNameStart(static_cast<unsigned char>(text[k]))) {
+      while (k < text.size() && isNameChar(static_cast<unsigned char>(text[k]))) ++k;
+      const std::string_view name = text.substr(i + 1, k - i - 1);
+      const bool predefined = name == "lt" || name == "gt" || name == "amp" || name == "quot" || name == "apos";
+      if (k < text.size() && text[k] == ';' && !predefined) out.push_back({i, k + 1 - i});
+    }
+    i = k;
+  }
+  return out;
+}
+
+void XmlSource::warnAboutDoctype(Diagnostics& out) const {
+  size_t i = 0;
+  while (i < text_.size()) {
+    while (i < text_.size() && isXmlSpace(text_[i])) ++i;
+    if (i >= text_.size() || text_[i] != '<') return;
+    const std::string_view rest = text_.substr(i);
+    if (rest.starts_with("<!DOCTYPE")) {
+      const size_t end = skipMarkup(text_, i);
+      if (text_.substr(i, end - i).find("<!ENTITY") != std::string_view::npos)
+        out.report(Severity::Warning, BmlWarning::None, "DTD_NOT_PROCESSED", file_, lines_.at(i),
+                    "the DTD is not processed: the entities it declares are not expanded");
+      return;
+    }
+    if (!rest.starts_with("<?") && !rest.starts_with("<!--")) return;  // the root element: no DOCTYPE
+    i = skipMarkup(text_, i);
+  }
+}
+
+void XmlSource::leaveOutEntities(const std::vector<EntityReference>& refs, Diagnostics& out) {
+  for (const EntityReference& ref : refs) {
+    // A byte that valid UTF-8 never holds: pugixml keeps it, and the walk below finds it.
+    buffer_[ref.offset] = kEntityMark;
+    out.report(Severity::Warning, BmlWarning::None, "ENTITY_NOT_EXPANDED", file_, lines_.at(ref.offset),
+               "entity reference " + std::string(text_.substr(ref.offset, ref.size)) +
+                   " is not expanded (no DTD is processed); it is left out",
+               {});
+  }
+}
+
+namespace {
+
+// text without each kEntityMark up to and including the ';' that ends its reference.
+std::string withoutMarkedEntities(std::string_view text, char mark) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != mark) {
+      out += text[i];
+      continue;
+    }
+    const size_t semicolon = text.find(';', i);
+    i = semicolon == std::string_view::npos ? text.size() : semicolon;
+  }
+  return out;
+}
+
+}  // namespace
+
+void XmlSource::removeMarkedEntities() {
+  const auto marked = [](const char* value) { return std::strchr(value, kEntityMark) != nullptr; };
+  for (pugi::xml_node n = doc_.first_child(); n;) {
+    if ((n.type() == pugi::node_pcdata) && marked(n.value())) n.set_value(withoutMarkedEntities(n.value(), kEntityMark).c_str());
+    if (n.type() == pugi::node_element)
+      for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute())
+        if (marked(a.value())) a.set_value(withoutMarkedEntities(a.value(), kEntityMark).c_str());
+    if (n.first_child()) {
+      n = n.first_child();
+      continue;
+    }
+    while (n && !n.next_sibling()) n = n.parent();
+    if (n) n = n.next_sibling();
+  }
+}
 
 bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostics& out) {
   file_ = file;
@@ -241,9 +349,11 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
   const unsigned general = pugi::parse_cdata | pugi::parse_wconv_attribute | pugi::parse_ws_pcdata;
   unsigned options = general;
   bool spaced_out = false;  // the copy's tabs and newlines are spaces (below)
+  std::vector<EntityReference> undeclared;
   if (scan.amp_or_cr) {
     options |= pugi::parse_escapes | pugi::parse_eol;
     if (buffer_size_ > 0) std::memcpy(buffer_, bytes.data(), buffer_size_);
+    if (std::memchr(bytes.data(), '&', bytes.size()) != nullptr) undeclared = undeclaredEntityReferences(text_);
   } else if (startsWithBmlRoot(text_)) {
     // Without a '&' or a '\r', an attribute value is its bytes with tabs and newlines made
     // spaces: made so here, in the copy, pugixml's plain (cheaper) attribute scan gives the
@@ -262,8 +372,12 @@ bool XmlSource::load(std::string_view bytes, const std::string& file, Diagnostic
   } else if (buffer_size_ > 0) {
     std::memcpy(buffer_, bytes.data(), buffer_size_);
   }
+  // pugixml would keep a reference it cannot expand as text ("&lol9;"): it is left out instead.
+  if (!spaced_out) warnAboutDoctype(out);
+  leaveOutEntities(undeclared, out);
   pugi::xml_parse_result result =
       doc_.load_buffer_inplace(buffer_, buffer_size_, options, pugi::encoding_utf8);
+  if (result && !undeclared.empty()) removeMarkedEntities();
   if (!result && spaced_out) {
     // Parsed again as the general path would, so that a malformed document is reported
     // exactly as it is without the shortcut.

@@ -182,6 +182,19 @@ class XmlSource {
   }
 
  private:
+  // An entity reference other than the five XML predefines (`&lol9;`), outside markup, comments,
+  // CDATA and the DOCTYPE: offset of its '&' and its length up to and including the ';'.
+  struct EntityReference {
+    size_t offset, size;
+  };
+  static std::vector<EntityReference> undeclaredEntityReferences(std::string_view text);
+  static constexpr char kEntityMark = '\xFF';
+  // DTD_NOT_PROCESSED when a DOCTYPE before the root declares entities.
+  void warnAboutDoctype(Diagnostics& out) const;
+  // ENTITY_NOT_EXPANDED for each reference, and each '&' in buffer_ made kEntityMark.
+  void leaveOutEntities(const std::vector<EntityReference>& refs, Diagnostics& out);
+  // Takes each marked reference out of the parsed text and attribute values.
+  void removeMarkedEntities();
   SourcePos posOfNameElsewhere(const char* name, pugi::xml_node element) const;
   // Copies the caller's bytes to out (buffer_size_ of them) with tabs and newlines made spaces.
   void copySpacedOut(char* out) const;

@@ -144,6 +144,38 @@ TEST_SUITE("markup") {
     CHECK(b->ref.offset_s == 0.0);
   }
 
+  TEST_CASE("undeclaredEntityIsLeftOutOfSpeechWithAWarningAtItsAmpersand") {
+    auto r = readString("<!DOCTYPE bml [\n<!ENTITY lol9 \"lol lol\">\n]>\n" + bml("<speech id=\"s1\"><text>Hi &lol9; there &amp; you</text></speech>\n"));
+    REQUIRE(r.beh("s1") != nullptr);
+    CHECK(r.beh("s1")->text == "Hi there & you");
+    checkAt(r.first("DTD_NOT_PROCESSED"), Severity::Warning, 1, 1);
+    checkAt(r.first("ENTITY_NOT_EXPANDED"), Severity::Warning, 5, 26);
+    CHECK(r.first("ENTITY_NOT_EXPANDED")->message.find("&lol9;") != std::string::npos);
+    CHECK(r.count("ENTITY_NOT_EXPANDED") == 1);
+    CHECK(!r.diags.hasErrors());
+    CHECK(r.feedbackCount() == 0);
+  }
+
+  TEST_CASE("entityLikeTextInCdataCommentsAndEscapedAmpersandsIsKeptAndNotWarnedAbout") {
+    auto r = readString(bml("<!-- &c1; --><speech id=\"s1\"><text>a &amp;x; b <![CDATA[&y;]]></text></speech>\n"));
+    REQUIRE(r.beh("s1") != nullptr);
+    CHECK(r.beh("s1")->text == "a &x; b &y;");
+    CHECK(r.count("ENTITY_NOT_EXPANDED") == 0);
+    CHECK(r.count("DTD_NOT_PROCESSED") == 0);
+  }
+
+  TEST_CASE("undeclaredEntityInAnAttributeValueIsLeftOutToo") {
+    auto r = readString(bml("<head id=\"h1\" lexeme=\"NOD&x;\"/>\n"));
+    REQUIRE(r.beh("h1") != nullptr);
+    CHECK(r.beh("h1")->lexeme == "NOD");
+    checkAt(r.first("ENTITY_NOT_EXPANDED"), Severity::Warning, 2, 26);
+  }
+
+  TEST_CASE("doctypeWithoutEntityDeclarationsGetsNoWarning") {
+    auto r = readString("<!DOCTYPE bml SYSTEM \"bml.dtd\">\n" + bml("<head id=\"h1\" lexeme=\"NOD\"/>\n"));
+    CHECK(r.diags.size() == 0);
+  }
+
   TEST_CASE("gretaDuplicateIdIsRenamedWithAWarningAndReferencesBindToTheFirst") {
     auto r = readString("<bml xmlns=\"http://www.mindmakers.org/projects/BML\" id=\"b\">\n"
                         "<head id=\"h1\" lexeme=\"NOD\"/>\n<head id=\"h1\" lexeme=\"SHAKE\"/>\n"
