@@ -24,37 +24,34 @@ std::string_view behaviorTypeName(BehaviorType type) { return kNames[static_cast
 
 std::optional<BehaviorType> behaviorTypeFromName(std::string_view name) {
   // Every element name is looked up here: by length first, so that at most four names are
-  // compared, and those as a memcmp of a known size.
-  auto is = [&](std::string_view candidate) {
-    return std::memcmp(name.data(), candidate.data(), candidate.size()) == 0;
-  };
+  // compared, and those of a known size.
   using T = BehaviorType;
   switch (name.size()) {
     case 4:
-      if (is("head")) return T::Head;
-      if (is("gaze")) return T::Gaze;
-      if (is("face")) return T::Face;
-      if (is("wait")) return T::Wait;
+      if (sameName(name, "head")) return T::Head;
+      if (sameName(name, "gaze")) return T::Gaze;
+      if (sameName(name, "face")) return T::Face;
+      if (sameName(name, "wait")) return T::Wait;
       break;
-    case 6: if (is("speech")) return T::Speech; break;
+    case 6: if (sameName(name, "speech")) return T::Speech; break;
     case 7:
-      if (is("gesture")) return T::Gesture;
-      if (is("posture")) return T::Posture;
+      if (sameName(name, "gesture")) return T::Gesture;
+      if (sameName(name, "posture")) return T::Posture;
       break;
     case 8:
-      if (is("pointing")) return T::Pointing;
-      if (is("faceFacs")) return T::FaceFacs;
+      if (sameName(name, "pointing")) return T::Pointing;
+      if (sameName(name, "faceFacs")) return T::FaceFacs;
       break;
     case 9:
-      if (is("gazeShift")) return T::GazeShift;
-      if (is("faceShift")) return T::FaceShift;
+      if (sameName(name, "gazeShift")) return T::GazeShift;
+      if (sameName(name, "faceShift")) return T::FaceShift;
       break;
     case 10:
-      if (is("faceLexeme")) return T::FaceLexeme;
-      if (is("locomotion")) return T::Locomotion;
+      if (sameName(name, "faceLexeme")) return T::FaceLexeme;
+      if (sameName(name, "locomotion")) return T::Locomotion;
       break;
-    case 12: if (is("postureShift")) return T::PostureShift; break;
-    case 18: if (is("headDirectionShift")) return T::HeadDirectionShift; break;
+    case 12: if (sameName(name, "postureShift")) return T::PostureShift; break;
+    case 18: if (sameName(name, "headDirectionShift")) return T::HeadDirectionShift; break;
     default: break;
   }
   return std::nullopt;

@@ -7,6 +7,8 @@
 #include <span>
 #include <string_view>
 
+#include "markup/names.h"
+
 namespace anima::markup {
 
 enum class BehaviorType : uint8_t {
@@ -40,20 +42,19 @@ std::span<const std::string_view> defaultSyncPoints(BehaviorType type);
 inline bool hasDefaultSyncPoint(BehaviorType type, std::string_view sync) {
   // The sync point names of every type, by length, as bits: start, ready, strokeStart, stroke,
   // strokeEnd, relax, end, attackPeak.
-  auto is = [&](std::string_view candidate) { return std::memcmp(sync.data(), candidate.data(), candidate.size()) == 0; };
   unsigned bit;
   switch (sync.size()) {
-    case 3: if (!is("end")) return false; bit = 1u << 6; break;
+    case 3: if (!sameName(sync, "end")) return false; bit = 1u << 6; break;
     case 5:
-      if (is("start")) bit = 1u << 0;
-      else if (is("ready")) bit = 1u << 1;
-      else if (is("relax")) bit = 1u << 5;
+      if (sameName(sync, "start")) bit = 1u << 0;
+      else if (sameName(sync, "ready")) bit = 1u << 1;
+      else if (sameName(sync, "relax")) bit = 1u << 5;
       else return false;
       break;
-    case 6: if (!is("stroke")) return false; bit = 1u << 3; break;
-    case 9: if (!is("strokeEnd")) return false; bit = 1u << 4; break;
-    case 10: if (!is("attackPeak")) return false; bit = 1u << 7; break;
-    case 11: if (!is("strokeStart")) return false; bit = 1u << 2; break;
+    case 6: if (!sameName(sync, "stroke")) return false; bit = 1u << 3; break;
+    case 9: if (!sameName(sync, "strokeEnd")) return false; bit = 1u << 4; break;
+    case 10: if (!sameName(sync, "attackPeak")) return false; bit = 1u << 7; break;
+    case 11: if (!sameName(sync, "strokeStart")) return false; bit = 1u << 2; break;
     default: return false;
   }
   unsigned points;  // as defaultSyncPoints lists them

@@ -154,7 +154,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
     case Kind::Enum: {
       Param& p = paramSlot(beh, spec.name);
       assignUpper(p.text, text);
-      if (is(spec.name, "influence")) canonicaliseInfluence(p.text);
+      if (sameName(spec.name, "influence")) canonicaliseInfluence(p.text);
       p.numeric = false;
       p.number = 0.0;
       return true;
@@ -171,7 +171,7 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
       std::optional<long> v = canonicalInteger(text);
       const bool canonical = v.has_value();  // then text is std::to_string(*v)
       if (!canonical) v = parseInteger(text);
-      bool ok = v && *v >= 0 && *v <= 1000000 && (!is(spec.name, "repetition") || *v >= 1);
+      bool ok = v && *v >= 0 && *v <= 1000000 && (!sameName(spec.name, "repetition") || *v >= 1);
       if (ok) {
         if (canonical) setParam(beh, spec.name, text, static_cast<double>(*v));
         else setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
@@ -240,16 +240,16 @@ std::string_view syncAttributeName(std::string_view attribute, bool legacy) {
                                                             "strokeEnd", "relax", "end", "attackPeak"};
   // By length first: most attributes are not sync points, and a length rules them out.
   switch (attribute.size()) {
-    case 3: if (is(attribute, "end")) return kSync[6]; break;
+    case 3: if (sameName(attribute, "end")) return kSync[6]; break;
     case 5:
-      if (is(attribute, "start")) return kSync[0];
-      if (is(attribute, "ready")) return kSync[1];
-      if (is(attribute, "relax")) return kSync[5];
+      if (sameName(attribute, "start")) return kSync[0];
+      if (sameName(attribute, "ready")) return kSync[1];
+      if (sameName(attribute, "relax")) return kSync[5];
       break;
-    case 6: if (is(attribute, "stroke")) return kSync[3]; break;
-    case 9: if (is(attribute, "strokeEnd")) return kSync[4]; break;
-    case 10: if (is(attribute, "attackPeak")) return kSync[7]; break;
-    case 11: if (is(attribute, "strokeStart")) return kSync[2]; break;
+    case 6: if (sameName(attribute, "stroke")) return kSync[3]; break;
+    case 9: if (sameName(attribute, "strokeEnd")) return kSync[4]; break;
+    case 10: if (sameName(attribute, "attackPeak")) return kSync[7]; break;
+    case 11: if (sameName(attribute, "strokeStart")) return kSync[2]; break;
     default: break;
   }
   if (legacy) {
@@ -307,7 +307,7 @@ bool readSyncRefValue(BmlContext& ctx, std::string_view text, SourcePos pos, std
 // fault); fallback when the element has no id attribute.
 SourcePos idAttributePos(const BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attrs, SourcePos fallback) {
   for (const AttributeEntry& entry : attrs.all())
-    if (is(entry.name(), "id")) return ctx.src.posOfName(entry.name_data, el);
+    if (sameName(entry.name(), "id")) return ctx.src.posOfName(entry.name_data, el);
   return fallback;
 }
 
@@ -375,7 +375,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   const AttributeEntry* audio_ref = nullptr;  // a speech's first ref=
   for (const AttributeEntry& entry : attrs.all()) {
     const std::string_view name = entry.name();
-    if (is(name, "id") || is(name, "xmlns")) continue;
+    if (sameName(name, "id") || sameName(name, "xmlns")) continue;
     // The attribute's position, computed only where it is kept (a sync binding) or reported.
     const auto apos = [&] { return ctx.src.posOfName(name.data(), el); };
     // Prefixed names (custom attributes) are recognised after the names below, none of which
@@ -401,7 +401,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       }
       continue;
     }
-    if (is(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
+    if (sameName(name, "lexeme") && (hasLexeme(beh.type) || beh.type == BehaviorType::Face)) {
       std::string scratch;
       assignUpper(beh.lexeme, normalisedView(entry.value(), scratch));
       if (ctx.dialect == BmlDialect::SmartBody && beh.type == BehaviorType::Gesture && !draft_type.empty()) {
@@ -414,8 +414,8 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
       ok = readParam(ctx, *spec, el, entry, beh) && ok;
       continue;
     }
-    if (beh.type == BehaviorType::Speech && (is(name, "ref") || is(name, "text") || is(name, "type"))) {
-      if (!audio_ref && is(name, "ref")) audio_ref = &entry;
+    if (beh.type == BehaviorType::Speech && (sameName(name, "ref") || sameName(name, "text") || sameName(name, "type"))) {
+      if (!audio_ref && sameName(name, "ref")) audio_ref = &entry;
       continue;
     }
     if (localName(name).size() != name.size()) {

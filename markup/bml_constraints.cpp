@@ -24,7 +24,7 @@ RefAttribute refAttribute(pugi::xml_node el) {
   for (pugi::xml_attribute a = el.first_attribute();; a = a.next_attribute()) {
     const char* const name = a.name();
     if (*name == 0) return {};  // past the last attribute (a null handle's name is "")
-    if (is(shortString(name), "ref")) return {name, a.value()};
+    if (sameName(shortString(name), "ref")) return {name, a.value()};
   }
 }
 
@@ -47,12 +47,6 @@ bool readPoint(BmlContext& ctx, pugi::xml_node el, const RefAttribute& attr, Syn
 
 enum class Resolution : uint8_t { Ok, External, UnknownBehavior, UnknownSync, DroppedTarget };
 
-// sameName, trying the last byte first: the ids and markers of a block often share a prefix
-// ("g1", "g2"; "tm1", "tm2") and differ at the end.
-bool sameId(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && (a.empty() || a.back() == b.back()) && sameName(a, b);
-}
-
 struct Resolver {
   const Block& block;
   const BlockState& state;
@@ -73,7 +67,7 @@ struct Resolver {
   size_t find(std::string_view behavior) const {
     if (index.empty()) {
       for (size_t i = 0; i < block.behaviors.size(); ++i)
-        if (sameId(block.behaviors[i].id, behavior)) return i;
+        if (sameName(block.behaviors[i].id, behavior)) return i;
       return std::string_view::npos;
     }
     auto it = std::lower_bound(index.begin(), index.end(), behavior,
@@ -99,7 +93,7 @@ struct Resolver {
                  : Resolution::UnknownSync;
     if (hasDefaultSyncPoint(target.type, ref.sync)) return Resolution::Ok;
     for (const SpeechMarker& m : target.markers)
-      if (sameId(m.id, ref.sync)) return Resolution::Ok;
+      if (sameName(m.id, ref.sync)) return Resolution::Ok;
     return Resolution::UnknownSync;
   }
 };
@@ -190,9 +184,9 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
     const char* const qname = c.name();
     std::string_view local = localName(qname);
     ConstraintKind kind;
-    if (is(local, "synchronize")) kind = ConstraintKind::Synchronize;
-    else if (is(local, "before")) kind = ConstraintKind::Before;
-    else if (is(local, "after")) kind = ConstraintKind::After;
+    if (sameName(local, "synchronize")) kind = ConstraintKind::Synchronize;
+    else if (sameName(local, "before")) kind = ConstraintKind::Before;
+    else if (sameName(local, "after")) kind = ConstraintKind::After;
     else {
       ctx.warning(BmlWarning::CUSTOM_BEHAVIOUR_NOT_SUPPORTED, ctx.src.posOfElement(c, qname),
                   "<" + std::string(qname) + "> in <constraint> is not supported; ignored");

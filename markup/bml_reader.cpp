@@ -42,18 +42,6 @@ std::string dialectCode(BmlDialect dialect) {
   return "DIALECT_BML";
 }
 
-// Block::dialect (markup/ir.h).
-std::string_view dialectName(BmlDialect dialect) {
-  switch (dialect) {
-    case BmlDialect::Bml10: return "";
-    case BmlDialect::Draft1: return "draft1";
-    case BmlDialect::Vienna: return "vienna";
-    case BmlDialect::Mindmakers: return "mindmakers";
-    case BmlDialect::SmartBody: return "smartbody";
-  }
-  return "";
-}
-
 // Next node in document order below root, without recursion.
 pugi::xml_node nextInTree(pugi::xml_node n, pugi::xml_node root) {
   if (n.first_child()) return n.first_child();
@@ -186,9 +174,9 @@ void readChildren(BmlContext& ctx, BlockState& state, pugi::xml_node parent, con
     }
     if (!bml) {
       reportSkipped(ctx, state, child, false);
-    } else if (is(local, "required")) {
+    } else if (sameName(local, "required")) {
       readChildren(ctx, state, child, ElementChildren(child), true);
-    } else if (is(local, "constraint")) {
+    } else if (sameName(local, "constraint")) {
       readConstraintElement(ctx, state, child, required, attrs);
     } else if (!readBehaviorElement(ctx, state, child, local, required, attrs)) {
       reportSkipped(ctx, state, child, true);
@@ -201,7 +189,7 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attr
   // Built in place; popped again when it fails.
   Block& block = doc.blocks.emplace_back();
   block.pos = ctx.src.posOfElement(el, el.name());
-  if (const std::string_view dialect = dialectName(ctx.dialect); !dialect.empty()) block.dialect = dialect;
+  block.dialect = ctx.dialect;
   ctx.block_id = {};
   ctx.character = {};
   std::string id = normaliseSpace(attrs.id);
@@ -224,13 +212,13 @@ void readBlock(BmlContext& ctx, pugi::xml_node el, const ElementAttributes& attr
   for (const AttributeEntry& a : attrs.all()) {
     const std::string_view name = a.name();
     const auto apos = [&] { return ctx.src.posOfName(a.name_data, el); };
-    if (is(name, "xmlns") || name.starts_with("xmlns:") || is(name, "id")) continue;
-    if (is(name, "characterId")) {
+    if (sameName(name, "xmlns") || name.starts_with("xmlns:") || sameName(name, "id")) continue;
+    if (sameName(name, "characterId")) {
       setText(block.character, a.value());
-    } else if (is(name, "character") && ctx.legacy()) {
+    } else if (sameName(name, "character") && ctx.legacy()) {
       if (!el.attribute("characterId")) block.character = a.value();
       ctx.rewrite(Rewrite::Character, apos(), "character= read as characterId=");
-    } else if (is(name, "composition")) {
+    } else if (sameName(name, "composition")) {
       composition = &a;
     } else if (name.find(':') != std::string_view::npos) {
       ctx.warning(BmlWarning::CUSTOM_ATTRIBUTE_NOT_SUPPORTED, apos(),
@@ -299,10 +287,10 @@ void scanAttributes(pugi::xml_node el, ElementAttributes& out) {
     out.add(entry);
     switch (name.empty() ? 0 : name[0]) {
       case 'x':
-        if (!out.xmlns && is(name, "xmlns")) out.xmlns = entry.value_data;
+        if (!out.xmlns && sameName(name, "xmlns")) out.xmlns = entry.value_data;
         break;
       case 'i':
-        if (!out.id.data() && is(name, "id")) out.id = value;
+        if (!out.id.data() && sameName(name, "id")) out.id = value;
         break;
       case 's':  // start, stroke*, stroke_*
       case 'r':  // ready, relax

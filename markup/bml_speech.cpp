@@ -106,7 +106,7 @@ struct TextCollector {
 };
 
 // Markers: their content is not read as speech text.
-bool isMarker(std::string_view local) { return is(local, "sync") || is(local, "tm") || is(local, "mark"); }
+bool isMarker(std::string_view local) { return sameName(local, "sync") || sameName(local, "tm") || sameName(local, "mark"); }
 
 enum class Collected : uint8_t { Ok, Failed, WhitespaceDropped };
 
@@ -136,7 +136,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
     } else if (type == pugi::node_element) {
       const char* const qname = n.name();
       const std::string_view local = localName(qname);
-      const bool is_mark = is(local, "mark"), is_tm = is(local, "tm");
+      const bool is_mark = sameName(local, "mark"), is_tm = sameName(local, "tm");
       if (is_tm)
         ctx.rewrite(Rewrite::TmMarkers, ctx.src.posOfElement(n, qname), "<tm id> markers read as <sync id> (time= is seconds after the speech start)");
       if (is_mark && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
@@ -154,7 +154,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
           const std::string_view name = shortString(aname);
           if (!id_value && sameName(name, id_name)) {
             id_value = a.value();
-          } else if (!time_value && is(name, "time")) {
+          } else if (!time_value && sameName(name, "time")) {
             time_value = a.value();
             time_name = aname;
           }
@@ -191,7 +191,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
             m.time_s = *v;
           }
         }
-      } else if (!is(local, "description")) {
+      } else if (!sameName(local, "description")) {
         descend = true;  // SSML prosody, Greta pitchaccent/boundary, MaryXML phrases: their text counts
       }
     }
@@ -243,11 +243,11 @@ SpeechChildren speechChildren(pugi::xml_node el) {
   for (pugi::xml_node c = el.first_child(); !isNull(c); c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     const std::string_view local = localName(c.name());
-    if (is(local, "text")) {
+    if (sameName(local, "text")) {
       if (isNull(out.text)) out.text = c;
       continue;
     }
-    if (!is(local, "description")) continue;
+    if (!sameName(local, "description")) continue;
     if (normaliseSpace(c.attribute("type").value()) != kSsmlType) continue;
     pugi::xml_attribute p = c.attribute("priority");
     if (!p) p = c.attribute("level");

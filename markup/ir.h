@@ -19,6 +19,15 @@ enum class Language : uint8_t { Unknown, Bml, Fml, Vhml, Mpml, Mpml3d };
 std::string_view languageName(Language language);
 
 enum class Composition : uint8_t { Merge, Append, Replace };
+
+// The BML dialect a block was written in (EXPECTATIONS.md §2).
+enum class BmlDialect : uint8_t {
+  Bml10,       // the 1.0 namespace
+  Draft1,      // no namespace, <text><sync> speech
+  Vienna,      // no namespace, <tm> markers or raw speech text (2006 draft, GALA 2006 lecture)
+  Mindmakers,  // Greta / SEMAINE
+  SmartBody,   // <act><bml> wrapper
+};
 std::string_view compositionName(Composition composition);  // "MERGE", "APPEND", "REPLACE"
 
 // A point in time named by markup: `[block:]behaviour:sync[:iteration] [+|- offset]`, or a bare
@@ -132,9 +141,9 @@ struct Block {
   // started by an event): higher than every running block REPLACE, lower than one APPEND,
   // otherwise MERGE. composition is then ignored.
   bool compose_by_priority = false;
-  // The dialect the block was written in: "" (BML 1.0), "draft1", "vienna", "mindmakers",
-  // "smartbody". Feedback reports the dialect's default sync points as well (EXPECTATIONS §2).
-  std::string dialect;
+  // The dialect the block was written in (every non-BML reader's blocks are Bml10). Feedback
+  // reports the dialect's default sync points as well (EXPECTATIONS §2).
+  BmlDialect dialect = BmlDialect::Bml10;
 };
 
 // Declared event of FML/MPML documents, with its initial value.

@@ -7,10 +7,14 @@
 
 namespace anima::markup {
 
-// a == b. std::string_view's == goes through a three-way compare that calls memcmp; for the
-// few bytes of a typical name a byte loop is cheaper.
+// a == b: the one equality for names in markup/ and scheduler/. std::string_view's == goes
+// through a three-way compare that calls memcmp; for the few bytes of a typical name a byte loop
+// is cheaper. The last byte goes first: the ids and markers of a block often share a prefix
+// ("g1", "g2"; "tm1", "tm2") and differ at the end.
 inline bool sameName(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
+  if (a.empty()) return true;
+  if (a.back() != b.back()) return false;
   if (a.size() > 16) return std::memcmp(a.data(), b.data(), a.size()) == 0;
   for (size_t i = 0; i < a.size(); ++i)
     if (a[i] != b[i]) return false;

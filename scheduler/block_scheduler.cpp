@@ -141,7 +141,7 @@ size_t addDialectAliases(const markup::Block& block, const markup::Behavior& beh
   const bool face = beh.type == BehaviorType::FaceLexeme || beh.type == BehaviorType::FaceFacs ||
                     beh.type == BehaviorType::Face;
   const bool held = beh.type == BehaviorType::Gaze || beh.type == BehaviorType::Posture;
-  if (!face && !held && block.dialect != "vienna") return 0;
+  if (!face && !held && block.dialect != markup::BmlDialect::Vienna) return 0;
   const char* anchor = face ? "attackPeak" : held ? "ready" : "start";
   int a = find(anchor);
   if (a < 0) return 0;
@@ -315,7 +315,7 @@ class BlockSolver {
   // start times) a free origin placed as early as every point >= the block start allows, so the
   // block shifts instead of dropping what lies before 0 (bml-1.0.md §7, §12).
   int origin_ = 0;
-  bool shiftsToOrigin() const { return b_.dialect == "mindmakers"; }
+  bool shiftsToOrigin() const { return b_.dialect == markup::BmlDialect::Mindmakers; }
 };
 
 void BlockSolver::prepare() {
@@ -747,7 +747,7 @@ double BlockSolver::output(const std::vector<double>& t, BlockPlan& out) const {
     }
     ++pb;
   }
-  if (b_.dialect == "draft1" || b_.dialect == "vienna") {
+  if (b_.dialect == markup::BmlDialect::Draft1 || b_.dialect == markup::BmlDialect::Vienna) {
     // Aliases are inserted behaviour by behaviour, from the last, so earlier ranges stand;
     // then the ranges are renumbered.
     for (size_t j = out.behaviors.size(); j-- > 0;) {

@@ -24,14 +24,6 @@ inline constexpr std::string_view kMindmakersNamespace = "http://www.mindmakers.
 inline constexpr std::string_view kMindmakersXsdNamespace = "org.mindmakers.bml";
 
 // Which flavour of BML a document is written in (bml-1.0.md §12). Decided once per document.
-enum class BmlDialect : uint8_t {
-  Bml10,       // the 1.0 namespace
-  Draft1,      // no namespace, <text><sync> speech
-  Vienna,      // no namespace, <tm> markers or raw speech text (2006 draft, GALA 2006 lecture)
-  Mindmakers,  // Greta / SEMAINE
-  SmartBody,   // <act><bml> wrapper
-};
-
 // One kind of dialect rewrite; each is reported once per document (bml_type None).
 enum class Rewrite : uint8_t {
   Namespace,             // no namespace / mindmakers namespace / <act> wrapper read as BML 1.0

@@ -238,12 +238,6 @@ std::string_view namespaceOf(pugi::xml_node node);
 std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix);
 using markup::sameName;
 
-// text == literal, as a compare of a known number of bytes (which the compiler inlines).
-template <size_t N>
-inline bool is(std::string_view text, const char (&literal)[N]) {
-  return text.size() == N - 1 && std::memcmp(text.data(), literal, N - 1) == 0;
-}
-
 // A name and its part after the prefix, measured in one pass (no strlen, no second scan).
 struct SplitName {
   std::string_view qualified;

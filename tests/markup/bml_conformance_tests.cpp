@@ -285,7 +285,7 @@ TEST_SUITE("markup") {
   TEST_CASE("dialectRewritesAreSilentForBmlClientsAndReportedOncePerKind") {
     auto r = readConformance("realizertester/draft1/core/testgazeoverlap.xml");
     CHECK(r.feedbackCount() == 0);
-    CHECK(r.doc.blocks[0].dialect == "draft1");
+    CHECK(r.doc.blocks[0].dialect == BmlDialect::Draft1);
     CHECK(r.count("DIALECT_DRAFT1") == 2);  // no namespace; gaze type/modality (once for two gazes)
     const Behavior* g = r.beh("gaze2");
     CHECK(g->param("influence")->text == "HEAD");  // modality NECK read as HEAD (decision)

@@ -39,7 +39,7 @@ TEST_SUITE("markup") {
     const Block& b = r.doc.blocks[0];
     CHECK(b.id == "anima-1");
     CHECK(b.id_generated);
-    CHECK(b.dialect == "vienna");
+    CHECK(b.dialect == BmlDialect::Vienna);
     CHECK_FALSE(r.diags.hasErrors());
     CHECK(r.feedbackCount() == 0);
     const Behavior* s1 = r.beh("s1");
@@ -136,7 +136,7 @@ TEST_SUITE("markup") {
     REQUIRE(r.doc.blocks.size() == 1);
     CHECK(r.doc.blocks[0].character == "Greta");
     CHECK(r.doc.blocks[0].composition == Composition::Merge);
-    CHECK(r.doc.blocks[0].dialect == "mindmakers");
+    CHECK(r.doc.blocks[0].dialect == BmlDialect::Mindmakers);
     CHECK(r.beh("s1") != nullptr);
     REQUIRE(r.beh("b1") != nullptr);
     CHECK(r.beh("b1")->lexeme == "BEAT_POS_B_SOCIAL");
@@ -151,7 +151,7 @@ TEST_SUITE("markup") {
 <gesture id="g1" lexeme="DEICTIC" type="YOU" stroke_start="1"/>
 </bml></act>)");
     REQUIRE(r.doc.blocks.size() == 1);
-    CHECK(r.doc.blocks[0].dialect == "smartbody");
+    CHECK(r.doc.blocks[0].dialect == BmlDialect::SmartBody);
     const Behavior* h = r.beh("h1");
     REQUIRE(h != nullptr);
     CHECK(h->lexeme == "NOD");

@@ -596,7 +596,7 @@ TEST_SUITE("scheduler") {
 
 TEST_CASE("gretaNegativeStartShiftsTheBlockInsteadOfDropping") {
   markup::Block b;
-  b.dialect = "mindmakers";
+  b.dialect = markup::BmlDialect::Mindmakers;
   auto g = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
   bind(g, "start", blockAt(-1.0));
   bind(g, "end", blockAt(1.0));
