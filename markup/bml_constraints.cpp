@@ -179,7 +179,7 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
   std::string scratch;
   const std::string_view id = normalisedView(attrs.id, scratch);
   std::vector<Constraint>& list = state.block.constraints;
-  for (pugi::xml_node c = el.first_child(); !isNull(c); c = c.next_sibling()) {
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     const char* const qname = c.name();
     std::string_view local = localName(qname);
@@ -208,10 +208,10 @@ void readConstraintElement(BmlContext& ctx, BlockState& state, pugi::xml_node el
     }
     if (ok) {
       size_t children = 0;
-      for (pugi::xml_node s = c.first_child(); !isNull(s); s = s.next_sibling()) children += s.type() == pugi::node_element;
+      for (pugi::xml_node s = c.first_child(); s; s = s.next_sibling()) children += s.type() == pugi::node_element;
       con.terms.reserve(children);
     }
-    for (pugi::xml_node s = c.first_child(); !isNull(s) && ok; s = s.next_sibling()) {
+    for (pugi::xml_node s = c.first_child(); s && ok; s = s.next_sibling()) {
       if (s.type() != pugi::node_element) continue;
       const char* const sname = s.name();
       if (!sameName(localName(sname), "sync")) {

@@ -110,7 +110,7 @@ void reportSkipped(BmlContext& ctx, BlockState& state, pugi::xml_node el, bool b
 class ElementChildren {
  public:
   explicit ElementChildren(pugi::xml_node parent) {
-    for (pugi::xml_node c = parent.first_child(); !isNull(c); c = c.next_sibling())
+    for (pugi::xml_node c = parent.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element) push(c);
   }
   ElementChildren(const ElementChildren&) = delete;

@@ -121,7 +121,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
   const bool dropped = ctx.src.whitespaceTextDropped() && ctx.src.offsetOf(container.name()) != std::string_view::npos;
   size_t text_end = 0;  // where the last text that added a character ends, in the source
   pugi::xml_node n = container.first_child();
-  while (!isNull(n)) {
+  while (n) {
     bool descend = false;
     const pugi::xml_node_type type = n.type();
     if (type == pugi::node_pcdata || type == pugi::node_cdata) {
@@ -196,19 +196,19 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
       }
     }
     if (descend) {
-      if (const pugi::xml_node child = n.first_child(); !isNull(child)) {
+      if (const pugi::xml_node child = n.first_child(); child) {
         n = child;
         continue;
       }
     }
     // Next in document order below container: a sibling, else an ancestor's sibling.
     for (;;) {
-      if (const pugi::xml_node next = n.next_sibling(); !isNull(next)) {
+      if (const pugi::xml_node next = n.next_sibling(); next) {
         n = next;
         break;
       }
       n = n.parent();
-      if (isNull(n) || n == container) return Collected::Ok;
+      if (!n || n == container) return Collected::Ok;
     }
   }
   return Collected::Ok;
@@ -240,11 +240,11 @@ struct SpeechChildren {
 SpeechChildren speechChildren(pugi::xml_node el) {
   SpeechChildren out;
   long best_priority = LONG_MIN;
-  for (pugi::xml_node c = el.first_child(); !isNull(c); c = c.next_sibling()) {
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     const std::string_view local = localName(c.name());
     if (sameName(local, "text")) {
-      if (isNull(out.text)) out.text = c;
+      if (!out.text) out.text = c;
       continue;
     }
     if (!sameName(local, "description")) continue;
@@ -278,12 +278,12 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry*
   TextCollector tc;
   const SpeechChildren children = speechChildren(el);
   const pugi::xml_node text_el = children.text;
-  if (const pugi::xml_node desc = children.description; !isNull(desc)) {
+  if (const pugi::xml_node desc = children.description; desc) {
     pugi::xml_node speak = desc;
     for (pugi::xml_node c = desc.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element && localName(c.name()) == "speak") speak = c;
     if (!collectText(ctx, speak, beh, tc)) return false;
-  } else if (!isNull(text_el)) {
+  } else if (text_el) {
     if (!collectText(ctx, text_el, beh, tc)) return false;
   } else if (ctx.legacy()) {
     pugi::xml_attribute text_attr = el.attribute("text");

@@ -447,7 +447,7 @@ bool XmlSource::mayHoldWhitespaceText(size_t from, size_t to) const {
 }
 
 pugi::xml_node XmlSource::withWhitespaceText(pugi::xml_node element) const {
-  if (!whitespace_dropped_ || isNull(element)) return element;
+  if (!whitespace_dropped_ || !element) return element;
   const size_t offset = offsetOf(element.name());
   if (offset == std::string_view::npos) return element;
   if (!whitespaced_) {
@@ -461,14 +461,14 @@ pugi::xml_node XmlSource::withWhitespaceText(pugi::xml_node element) const {
   // The element whose name lies at the same offset, in document order.
   const char* const name = whitespaced_->buffer.get() + offset;
   const pugi::xml_node root = whitespaced_->doc.document_element();
-  for (pugi::xml_node n = root; !isNull(n);) {
+  for (pugi::xml_node n = root; n;) {
     if (n.type() == pugi::node_element && n.name() == name) return n;
-    if (pugi::xml_node child = n.first_child(); !isNull(child)) {
+    if (pugi::xml_node child = n.first_child(); child) {
       n = child;
       continue;
     }
-    while (!isNull(n) && n != root && isNull(n.next_sibling())) n = n.parent();
-    if (isNull(n) || n == root) break;
+    while (n && n != root && !n.next_sibling()) n = n.parent();
+    if (!n || n == root) break;
     n = n.next_sibling();
   }
   return element;  // not reached: both parses make the same elements
@@ -507,8 +507,8 @@ size_t XmlSource::sourceSpan(pugi::xml_node element) const {
   const char* from = element.name();
   if (from < begin || from >= end) return 0;
   pugi::xml_node after;
-  for (pugi::xml_node n = element; !isNull(n) && isNull(after); n = n.parent()) after = n.next_sibling();
-  if (isNull(after)) return static_cast<size_t>(end - from);
+  for (pugi::xml_node n = element; n && !after; n = n.parent()) after = n.next_sibling();
+  if (!after) return static_cast<size_t>(end - from);
   // Parsed in place, a node's name or value points into the buffer, past everything before it.
   const char* to = after.type() == pugi::node_element ? after.name() : after.value();
   return to > from && to <= end ? static_cast<size_t>(to - from) : 0;

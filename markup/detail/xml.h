@@ -220,18 +220,6 @@ class XmlSource {
   mutable std::unique_ptr<Whitespaced> whitespaced_;
 };
 
-// Whether a node handle is null, read from the handle itself: pugixml's operator bool is an
-// out-of-line call, paid once per step of every walk over nodes. A node handle is the one
-// pointer pugixml.hpp declares (protected _root); a class derived from the handle may name it,
-// and the member pointer it names reads it from any handle. (An attribute's pointer is private:
-// walks over attributes test the name instead, which a parsed attribute never has empty.)
-namespace handle {
-struct Node : pugi::xml_node {
-  static constexpr auto kRoot = &Node::_root;
-};
-}  // namespace handle
-inline bool isNull(const pugi::xml_node& node) { return node.*handle::Node::kRoot == nullptr; }
-
 // Namespace URI bound to the element's prefix (or the default namespace), walking ancestors.
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
