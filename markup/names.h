@@ -21,4 +21,10 @@ inline bool sameName(std::string_view a, std::string_view b) {
   return true;
 }
 
+// The same against a literal: a compare of a known number of bytes, which the compiler inlines.
+template <size_t N>
+inline bool sameName(std::string_view a, const char (&literal)[N]) {
+  return a.size() == N - 1 && std::memcmp(a.data(), literal, N - 1) == 0;
+}
+
 }  // namespace anima::markup
