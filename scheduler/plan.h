@@ -36,7 +36,7 @@ struct BlockPlan {
   double submitted_s = 0.0;
   double start_s = 0.0;     // realizer clock
   double end_s = 0.0;       // realizer clock; the interruption time when interrupted
-  double planned_end_s = 0.0;
+  double planned_end_s = 0.0;  // relative to start_s (not the realizer clock): the solved length
   BlockStatus status = BlockStatus::Pending;
   bool revoked = false;  // REPLACE came before it started: it never starts
   std::vector<PlannedBehavior> behaviors;  // kept behaviours, document order

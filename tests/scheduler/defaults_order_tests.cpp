@@ -1,7 +1,7 @@
 // The block scheduler keeps phase defaults by one rule: try each alone, in tier, behaviour and
 // phase order, and keep it when it fits with those kept before it. The fast path (speech
 // defaults in the hard solve, whole tiers at once, defaults ruled out by mayFit()) must reach
-// the same plan; BlockContext::one_default_at_a_time runs the rule itself. Random blocks tie
+// the same plan; SolverOptions::one_default_at_a_time runs the rule itself. Random blocks tie
 // behaviours to markers, to each other (chains of groups, nested three and more deep) and to
 // bare times, feasible and conflicting alike.
 #include <doctest/doctest.h>
@@ -18,6 +18,7 @@
 
 #include "markup/reader.h"
 #include "scheduler/block_scheduler.h"
+#include "scheduler/detail/testing.h"
 
 using namespace anima;
 
@@ -166,12 +167,13 @@ Result schedule(const std::shared_ptr<const markup::Block>& block, bool one_at_a
   ctx.speech = &speech;
   ctx.scene = &scene;
   ctx.file = "random.bml";
-  ctx.one_default_at_a_time = one_at_a_time;
-  ctx.merge_bound_points = merge;
-  ctx.omit_implied_speech_bounds = omit_speech_bounds;
+  scheduler::detail::SolverOptions options;
+  options.one_default_at_a_time = one_at_a_time;
+  options.merge_bound_points = merge;
+  options.omit_implied_speech_bounds = omit_speech_bounds;
   Result r;
   markup::Diagnostics ignored;
-  r.ok = scheduler::scheduleBlock(block, ctx, r.plan, diagnostics ? *diagnostics : ignored);
+  r.ok = scheduler::detail::scheduleBlockWith(block, ctx, options, r.plan, diagnostics ? *diagnostics : ignored);
   return r;
 }
 
@@ -182,7 +184,7 @@ std::vector<std::string> lines(const markup::Diagnostics& d) {
   return out;
 }
 
-// Merged bound points (BlockContext::merge_bound_points) give the same plan and the same
+// Merged bound points (SolverOptions::merge_bound_points) give the same plan and the same
 // reports, conflicts included, as one node per point.
 void checkMergeChangesNothing(const std::shared_ptr<const markup::Block>& block) {
   markup::Diagnostics merged_diags, plain_diags;
@@ -263,7 +265,7 @@ TEST_CASE("mergedBoundPointsScheduleAsOneNodePerPointInTheTestDocuments") {
   CHECK(forEachTestBlock(checkMergeChangesNothing) > 100);
 }
 
-// Speech bounds left out while the speech defaults are on (BlockContext::
+// Speech bounds left out while the speech defaults are on (SolverOptions::
 // omit_implied_speech_bounds) give the same plans to the last bit and the same reports.
 void checkSpeechBoundsChangeNothing(const std::shared_ptr<const markup::Block>& block) {
   markup::Diagnostics without_diags, with_diags;
