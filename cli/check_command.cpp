@@ -17,8 +17,9 @@ void addCheckCommand(CLI::App& app, int& exit_status) {
       exit_status = 1;
       return;
     }
-    printDiagnostics(*session);
-    exit_status = session->hasErrors() ? 1 : 0;
+    const realizer::SessionResult result = session->finish();
+    printDiagnostics(result);
+    exit_status = result.hasErrors() ? 1 : 0;
   });
 }
 

@@ -19,9 +19,10 @@ struct PerformOptions {
 int perform(const PerformOptions& options) {
   auto session = runSession(options.run);
   if (!session) return 1;
-  printDiagnostics(*session);
+  const realizer::SessionResult result = session->finish();
+  printDiagnostics(result);
   std::cerr.flush();
-  const auto events = session->feedback();
+  const std::vector<realizer::FeedbackEvent>& events = result.feedback;
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& e : events) {
     if (options.realtime)
@@ -29,7 +30,7 @@ int perform(const PerformOptions& options) {
     std::cout << e.line << '\n';
     if (options.realtime) std::cout.flush();
   }
-  return session->hasErrors() ? 1 : 0;
+  return result.hasErrors() ? 1 : 0;
 }
 
 }  // namespace

@@ -30,8 +30,8 @@ std::optional<realizer::Session> runSession(const RunOptions& args) {
   return session;
 }
 
-void printDiagnostics(const realizer::Session& s) {
-  for (const auto& issue : s.issues()) std::cerr << markup::formatDiagnostic(issue.diagnostic) << '\n';
+void printDiagnostics(const realizer::SessionResult& result) {
+  for (const auto& issue : result.issues) std::cerr << markup::formatDiagnostic(issue.diagnostic) << '\n';
 }
 
 }  // namespace anima::cli

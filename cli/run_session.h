@@ -12,7 +12,7 @@ namespace anima::cli {
 // the scene cannot be loaded (already reported on stderr).
 std::optional<realizer::Session> runSession(const RunOptions& options);
 
-// Every issue of the session on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.
-void printDiagnostics(const realizer::Session& session);
+// Every issue of the run on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.
+void printDiagnostics(const realizer::SessionResult& result);
 
 }  // namespace anima::cli

@@ -19,9 +19,10 @@ void addScheduleCommand(CLI::App& app, int& exit_status) {
       exit_status = 1;
       return;
     }
-    printDiagnostics(*session);
-    std::cout << realizer::scheduleJson(*session);
-    exit_status = session->hasErrors() ? 1 : 0;
+    const realizer::SessionResult result = session->finish();
+    printDiagnostics(result);
+    std::cout << realizer::scheduleJson(*session);  // the finished run: nothing left to plan
+    exit_status = result.hasErrors() ? 1 : 0;
   });
 }
 

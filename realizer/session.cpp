@@ -20,12 +20,12 @@ bool Session::hasErrors() const {
 }
 
 const std::vector<Session::Issue>& Session::issues() const {
-  finish();
+  planQueued();
   return issues_;
 }
 
 const std::vector<scheduler::BlockPlan>& Session::plans() const {
-  finish();
+  planQueued();
   return composer_.plans();
 }
 
@@ -56,7 +56,20 @@ void Session::flush(double until_s, bool all) const {
 
 void Session::advanceTo(double now_s) { flush(now_s, false); }
 
-void Session::finish() const { flush(0.0, true); }
+SessionResult Session::finish() {
+  planQueued();
+  SessionResult result;
+  result.plans = composer_.plans();
+  result.issues = issues_;
+  result.feedback = feedback();
+  return result;
+}
+
+bool SessionResult::hasErrors() const {
+  for (const auto& i : issues)
+    if (i.diagnostic.severity == markup::Severity::Error) return true;
+  return false;
+}
 
 void Session::submit(std::string_view bytes, const std::string& file, const std::string& base_dir,
                      double submitted_s) {
@@ -98,7 +111,7 @@ void Session::submitUnreadable(const std::string& file, double submitted_s) {
 
 std::vector<FeedbackEvent> Session::feedback() const {
   std::vector<FeedbackEvent> events;
-  finish();
+  planQueued();
   int order = 0;
   auto push = [&](double t, int seq, FeedbackKind kind, std::string line) {
     events.push_back({t, seq, kind, order++, std::move(line)});

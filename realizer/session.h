@@ -6,8 +6,9 @@
 // A document's blocks are submitted to the Composer at the document's time plus the block's
 // submit_delay_s (an MPML3D Task started by an event). Blocks wait in a queue ordered by that
 // time, stable by document and block order, and leave it when the clock reaches them: when a
-// later document is submitted, on advanceTo(), or when the results are read (which ends the run).
-// So the Composer always sees submissions in non-decreasing time order across documents.
+// later document is submitted, on advanceTo(), or on finish(), which ends the run and returns
+// its result. So the Composer always sees submissions in non-decreasing time order across
+// documents.
 
 #include <memory>
 #include <string>
@@ -31,6 +32,8 @@ struct SessionOptions {
   std::shared_ptr<const scheduler::SpeechTiming> speech;  // null: the deterministic text model
 };
 
+struct SessionResult;
+
 class Session {
  public:
   explicit Session(SessionOptions options = {});
@@ -46,8 +49,9 @@ class Session {
 
   // Plans every queued block due at or before now_s (seconds, realizer clock), in time order.
   void advanceTo(double now_s);
-  // Plans every queued block. The accessors below call it, so they always show the whole run.
-  void finish() const;
+  // Ends the run: plans every queued block and returns the plans, issues and feedback.
+  // Submitting afterwards continues the run; finish() again returns the longer one.
+  SessionResult finish();
   // Blocks read but not yet submitted to the Composer.
   size_t pendingBlocks() const { return pending_.size(); }
 
@@ -57,12 +61,14 @@ class Session {
     markup::Diagnostic diagnostic;
     int group = 0;             // delivery order among feedback due at the same time (see feedback())
   };
+  // The accessors show the whole run, as finish() would: each first plans the blocks still
+  // queued (which is why the queue and what it feeds are mutable). Prefer finish(), which says
+  // where the run ends; these stay for readers of a const Session (scheduleJson).
   // Diagnostics grouped by document in submission order (within one: the reader's, then the
   // planning of each block as it was submitted).
   const std::vector<Issue>& issues() const;
   bool hasErrors() const;
   const std::vector<scheduler::BlockPlan>& plans() const;
-
   // Every feedback line the plan implies, in delivery order (virtual clock).
   std::vector<FeedbackEvent> feedback() const;
 
@@ -74,11 +80,12 @@ class Session {
     std::string file;
   };
   void flush(double until_s, bool all) const;
+  void planQueued() const { flush(0.0, true); }
   void addIssue(Issue issue) const;
 
   SessionOptions options_;
   std::shared_ptr<const scheduler::SpeechTiming> speech_;
-  // Reading the results plans the queued blocks first (finish()), hence mutable: the observable
+  // A const accessor plans the queued blocks first (planQueued), hence mutable: the observable
   // state of a session is the whole run.
   mutable scheduler::Composer composer_;
   mutable std::vector<Issue> issues_;
@@ -89,6 +96,14 @@ class Session {
   mutable std::vector<int> block_group_;
   mutable int groups_ = 0;
   int submissions_ = 0;
+};
+
+// What a run produced (Session::finish).
+struct SessionResult {
+  std::vector<scheduler::BlockPlan> plans;  // in submission order
+  std::vector<Session::Issue> issues;       // as Session::issues()
+  std::vector<FeedbackEvent> feedback;      // in delivery order (virtual clock)
+  bool hasErrors() const;
 };
 
 }  // namespace anima::realizer

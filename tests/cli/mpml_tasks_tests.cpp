@@ -243,4 +243,24 @@ TEST_CASE("mpml tasks: the Session queues an event-started task until the clock 
   CHECK_FALSE(lazy.hasErrors());
 }
 
+TEST_CASE("mpml tasks: Session::finish plans what is queued and returns the run the accessors show") {
+  anima::realizer::SessionOptions options;
+  options.events = {{"alarm", "go", 9.0}};
+  anima::realizer::Session session(std::move(options));
+  session.submit(tasksDocument(5), "high.mpml", ".", 0.0);
+  REQUIRE(session.pendingBlocks() == 1);
+  const anima::realizer::SessionResult result = session.finish();
+  CHECK(session.pendingBlocks() == 0);
+  REQUIRE(result.plans.size() == 2);
+  CHECK(result.plans[1].block->id == "alarm");
+  CHECK(result.plans[1].submitted_s == doctest::Approx(9.0));
+  CHECK(result.plans.size() == session.plans().size());
+  CHECK(result.issues.size() == session.issues().size());
+  CHECK(result.hasErrors() == session.hasErrors());
+  const auto feedback = session.feedback();
+  REQUIRE(result.feedback.size() == feedback.size());
+  for (size_t i = 0; i < feedback.size(); ++i) CHECK(result.feedback[i].line == feedback[i].line);
+  CHECK(!result.feedback.empty());
+}
+
 }  // TEST_SUITE
