@@ -18,16 +18,17 @@ struct PerformOptions {
 int perform(const PerformOptions& options) {
   auto session = runSession(options.run);
   if (!session) return 1;
-  printDiagnostics(*session);
+  const realizer::SessionResult result = session->finish();
+  printDiagnostics(result);
   std::cerr.flush();
-  const auto events = session->feedback();
+  const std::vector<realizer::FeedbackEvent>& events = result.feedback;
   const realizer::WallClock clock;
   for (const auto& e : events) {
     if (options.realtime) clock.waitUntil(e.time_s);
     std::cout << e.line << '\n';
     if (options.realtime) std::cout.flush();
   }
-  return session->hasErrors() ? 1 : 0;
+  return result.hasErrors() ? 1 : 0;
 }
 
 }  // namespace

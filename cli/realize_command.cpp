@@ -78,7 +78,7 @@ int realizeMain(const RealizeArgs& a) {
 
   auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon));
   if (!run_session) return 1;
-  realizer::Session& session = *run_session;
+  const realizer::SessionResult session = run_session->finish();
   printDiagnostics(session);
   if (!a.wav_path.empty())
     std::cerr << "anima: no speech audio yet (speech timing comes from the text model); " << a.wav_path << " not written\n";
@@ -94,13 +94,18 @@ int realizeMain(const RealizeArgs& a) {
   if (tty) {
     // Only runs longer than about a second get a bar: estimate from the planned end.
     double end = 0;
-    for (const auto& p : session.plans()) end = std::max(end, p.end_s);
+    for (const auto& p : session.plans) end = std::max(end, p.end_s);
     if (end * a.fps > 3000) ropt.progress = progressBar;
   }
-  realizer::Realized r = realizer::realize(session.plans(), *ch, ropt, realize_diagnostics);
+  realizer::Realized r = realizer::realize(session.plans, *ch, ropt, realize_diagnostics);
+  for (auto& d : realize_diagnostics.items()) {
+    if (!d.file.empty()) continue;
+    d.file = d.code == "CHARACTER_LACKS_CHANNEL" && !a.character_path.empty() ? a.character_path : a.run.files.front().path;
+    if (d.pos.line == 0) d.pos = {1, 1};
+  }
   for (const auto& d : realize_diagnostics.items()) std::cerr << markup::formatDiagnostic(d) << '\n';
 
-  std::vector<realizer::FeedbackEvent> feedback = session.feedback();
+  std::vector<realizer::FeedbackEvent> feedback = session.feedback;
   for (const auto& d : realize_diagnostics.items()) {
     if (d.bml_type == markup::BmlWarning::None) continue;
     realizer::FeedbackEvent e;
@@ -110,7 +115,7 @@ int realizeMain(const RealizeArgs& a) {
   }
 
   const bool errors = session.hasErrors() || realize_diagnostics.hasErrors();
-  if (r.realized == 0 && session.plans().empty()) {
+  if (r.realized == 0 && session.plans.empty()) {
     std::cerr << "anima: nothing to realize; no file written\n";
     return 1;
   }
@@ -142,7 +147,7 @@ int realizeMain(const RealizeArgs& a) {
     }
   }
   size_t warnings = realize_diagnostics.size();
-  for (const auto& i : session.issues()) warnings += i.diagnostic.severity == markup::Severity::Warning ? 1 : 0;
+  for (const auto& i : session.issues) warnings += i.diagnostic.severity == markup::Severity::Warning ? 1 : 0;
   std::printf("%s: %.2f s, %zu frames at %g fps, %d behaviours realized, %zu warnings\n", out.c_str(), r.duration_s,
               r.animation.frames, a.fps, r.realized, warnings);
   return errors ? 1 : 0;

@@ -15,7 +15,7 @@ namespace anima::cli {
 std::optional<realizer::Session> runSession(const RunOptions& options,
                                             std::shared_ptr<const realizer::LexemeResolver> lexemes = nullptr);
 
-// Every issue of the session on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.
-void printDiagnostics(const realizer::Session& session);
+// Every issue of the run on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.
+void printDiagnostics(const realizer::SessionResult& result);
 
 }  // namespace anima::cli

@@ -106,7 +106,7 @@ struct TextCollector {
 };
 
 // Markers: their content is not read as speech text.
-bool isMarker(std::string_view local) { return is(local, "sync") || is(local, "tm") || is(local, "mark"); }
+bool isMarker(std::string_view local) { return sameName(local, "sync") || sameName(local, "tm") || sameName(local, "mark"); }
 
 enum class Collected : uint8_t { Ok, Failed, WhitespaceDropped };
 
@@ -121,7 +121,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
   const bool dropped = ctx.src.whitespaceTextDropped() && ctx.src.offsetOf(container.name()) != std::string_view::npos;
   size_t text_end = 0;  // where the last text that added a character ends, in the source
   pugi::xml_node n = container.first_child();
-  while (!isNull(n)) {
+  while (n) {
     bool descend = false;
     const pugi::xml_node_type type = n.type();
     if (type == pugi::node_pcdata || type == pugi::node_cdata) {
@@ -136,7 +136,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
     } else if (type == pugi::node_element) {
       const char* const qname = n.name();
       const std::string_view local = localName(qname);
-      const bool is_mark = is(local, "mark"), is_tm = is(local, "tm");
+      const bool is_mark = sameName(local, "mark"), is_tm = sameName(local, "tm");
       if (is_tm)
         ctx.rewrite(Rewrite::TmMarkers, ctx.src.posOfElement(n, qname), "<tm id> markers read as <sync id> (time= is seconds after the speech start)");
       if (is_mark && container.name() != std::string_view("speak") && localName(container.name()) != "speak")
@@ -154,7 +154,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
           const std::string_view name = shortString(aname);
           if (!id_value && sameName(name, id_name)) {
             id_value = a.value();
-          } else if (!time_value && is(name, "time")) {
+          } else if (!time_value && sameName(name, "time")) {
             time_value = a.value();
             time_name = aname;
           }
@@ -191,24 +191,24 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
             m.time_s = *v;
           }
         }
-      } else if (!is(local, "description")) {
+      } else if (!sameName(local, "description")) {
         descend = true;  // SSML prosody, Greta pitchaccent/boundary, MaryXML phrases: their text counts
       }
     }
     if (descend) {
-      if (const pugi::xml_node child = n.first_child(); !isNull(child)) {
+      if (const pugi::xml_node child = n.first_child(); child) {
         n = child;
         continue;
       }
     }
     // Next in document order below container: a sibling, else an ancestor's sibling.
     for (;;) {
-      if (const pugi::xml_node next = n.next_sibling(); !isNull(next)) {
+      if (const pugi::xml_node next = n.next_sibling(); next) {
         n = next;
         break;
       }
       n = n.parent();
-      if (isNull(n) || n == container) return Collected::Ok;
+      if (!n || n == container) return Collected::Ok;
     }
   }
   return Collected::Ok;
@@ -240,14 +240,14 @@ struct SpeechChildren {
 SpeechChildren speechChildren(pugi::xml_node el) {
   SpeechChildren out;
   long best_priority = LONG_MIN;
-  for (pugi::xml_node c = el.first_child(); !isNull(c); c = c.next_sibling()) {
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
     if (c.type() != pugi::node_element) continue;
     const std::string_view local = localName(c.name());
-    if (is(local, "text")) {
-      if (isNull(out.text)) out.text = c;
+    if (sameName(local, "text")) {
+      if (!out.text) out.text = c;
       continue;
     }
-    if (!is(local, "description")) continue;
+    if (!sameName(local, "description")) continue;
     if (normaliseSpace(c.attribute("type").value()) != kSsmlType) continue;
     pugi::xml_attribute p = c.attribute("priority");
     if (!p) p = c.attribute("level");
@@ -278,12 +278,12 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry*
   TextCollector tc;
   const SpeechChildren children = speechChildren(el);
   const pugi::xml_node text_el = children.text;
-  if (const pugi::xml_node desc = children.description; !isNull(desc)) {
+  if (const pugi::xml_node desc = children.description; desc) {
     pugi::xml_node speak = desc;
     for (pugi::xml_node c = desc.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element && localName(c.name()) == "speak") speak = c;
     if (!collectText(ctx, speak, beh, tc)) return false;
-  } else if (!isNull(text_el)) {
+  } else if (text_el) {
     if (!collectText(ctx, text_el, beh, tc)) return false;
   } else if (ctx.legacy()) {
     pugi::xml_attribute text_attr = el.attribute("text");

@@ -73,8 +73,8 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   end_s += 0.5;
   if (end_s > options.max_duration_s) {
     diagnostics.report(markup::Severity::Warning, markup::BmlWarning::None, "DURATION_CAPPED", "", {},
-                       "the run lasts " + std::to_string(end_s) + " s; realized up to " +
-                           std::to_string(options.max_duration_s) + " s");
+                       "the run lasts " + std::to_string(static_cast<long long>(std::ceil(end_s))) + " s; realized up to " +
+                           std::to_string(static_cast<long long>(options.max_duration_s)) + " s");
     end_s = options.max_duration_s;
   }
   const double fps = options.fps > 0 ? options.fps : 30.0;

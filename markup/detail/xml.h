@@ -182,6 +182,19 @@ class XmlSource {
   }
 
  private:
+  // An entity reference other than the five XML predefines (`&lol9;`), outside markup, comments,
+  // CDATA and the DOCTYPE: offset of its '&' and its length up to and including the ';'.
+  struct EntityReference {
+    size_t offset, size;
+  };
+  static std::vector<EntityReference> undeclaredEntityReferences(std::string_view text);
+  static constexpr char kEntityMark = '\xFF';
+  // DTD_NOT_PROCESSED when a DOCTYPE before the root declares entities.
+  void warnAboutDoctype(Diagnostics& out) const;
+  // ENTITY_NOT_EXPANDED for each reference, and each '&' in buffer_ made kEntityMark.
+  void leaveOutEntities(const std::vector<EntityReference>& refs, Diagnostics& out);
+  // Takes each marked reference out of the parsed text and attribute values.
+  void removeMarkedEntities();
   SourcePos posOfNameElsewhere(const char* name, pugi::xml_node element) const;
   // Copies the caller's bytes to out (buffer_size_ of them) with tabs and newlines made spaces.
   void copySpacedOut(char* out) const;
@@ -207,29 +220,11 @@ class XmlSource {
   mutable std::unique_ptr<Whitespaced> whitespaced_;
 };
 
-// Whether a node handle is null, read from the handle itself: pugixml's operator bool is an
-// out-of-line call, paid once per step of every walk over nodes. A node handle is the one
-// pointer pugixml.hpp declares (protected _root); a class derived from the handle may name it,
-// and the member pointer it names reads it from any handle. (An attribute's pointer is private:
-// walks over attributes test the name instead, which a parsed attribute never has empty.)
-namespace handle {
-struct Node : pugi::xml_node {
-  static constexpr auto kRoot = &Node::_root;
-};
-}  // namespace handle
-inline bool isNull(const pugi::xml_node& node) { return node.*handle::Node::kRoot == nullptr; }
-
 // Namespace URI bound to the element's prefix (or the default namespace), walking ancestors.
 // Empty when unbound.
 std::string_view namespaceOf(pugi::xml_node node);
 std::string_view namespaceOfPrefix(pugi::xml_node node, std::string_view prefix);
 using markup::sameName;
-
-// text == literal, as a compare of a known number of bytes (which the compiler inlines).
-template <size_t N>
-inline bool is(std::string_view text, const char (&literal)[N]) {
-  return text.size() == N - 1 && std::memcmp(text.data(), literal, N - 1) == 0;
-}
 
 // A name and its part after the prefix, measured in one pass (no strlen, no second scan).
 struct SplitName {
