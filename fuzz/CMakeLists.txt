@@ -66,3 +66,6 @@ anima_fuzz_target(fml fuzz_fml.cpp fml anima_markup)
 anima_fuzz_target(vhml fuzz_vhml.cpp vhml anima_markup)
 anima_fuzz_target(mpml fuzz_mpml.cpp mpml anima_markup)
 anima_fuzz_target(gltf fuzz_gltf.cpp "assets/*.glb;fuzz/gltf/*.gltf;fuzz/gltf/*.glb" anima_character)
+# The whole of `anima realize` (read, plan, realize on the default character, timeline JSON),
+# seeded with the BML conformance files; capped at 20 s of clock at 10 fps per input.
+anima_fuzz_target(realize fuzz_realize.cpp bml anima_realizer anima_scheduler anima_markup anima_character anima_body anima_face)
