@@ -136,8 +136,15 @@ async function main() {
     if (hb) for (const [b, v] of Object.entries(hb)) { if (nodes[v.node]) boneNames[b] = nodes[v.node].name; }
     else for (const b of Object.keys(boneTracks)) boneNames[b] = b;
   }
+  // Names need not be unique (RobotExpressive has a mesh node and a bone both named Torso): a
+  // skin's joint wins over another node of the same name.
+  const joints = new Set((json.skins || []).flatMap((s) => s.joints));
   const nodeIndexOf = new Map();
-  nodes.forEach((n, i) => { if (n.name !== undefined && !nodeIndexOf.has(n.name)) nodeIndexOf.set(n.name, i); });
+  nodes.forEach((n, i) => {
+    if (n.name === undefined) return;
+    const prev = nodeIndexOf.get(n.name);
+    if (prev === undefined || (!joints.has(prev) && joints.has(i))) nodeIndexOf.set(n.name, i);
+  });
 
   const gltf = await parseGlb(buf);
   const scene = gltf.scene;
