@@ -233,6 +233,28 @@ TEST_CASE("realize writes IN.glb next to the input by default and the -o file ot
   CHECK(readAll((dir / "docs" / "hello.glb").string()) == readAll((dir / "docs" / "out" / "other.glb").string()));
 }
 
+TEST_CASE("realize - reads standard input into realized.glb; FILE@T starts the document at T") {
+  const fs::path dir = scratch("stdin_and_time");
+  writeFile(dir / "talk.bml", kTalk);
+  const RunResult piped = runAnima("realize - < talk.bml", dir.string());
+  INFO(piped.err);
+  CHECK(piped.status == 0);
+  CHECK(fs::exists(dir / "realized.glb"));
+  const Summary s0 = summaryOf(piped.out);
+  REQUIRE(s0.parsed);
+  CHECK(s0.out == "realized.glb");
+  CHECK(runAnima("realize talk.bml", dir.string()).status == 0);
+  CHECK(readAll((dir / "realized.glb").string()) == readAll((dir / "talk.glb").string()));
+
+  const RunResult late = runAnima("realize -o late.glb talk.bml@2", dir.string());
+  CHECK(late.status == 0);
+  const Summary s2 = summaryOf(late.out);
+  REQUIRE(s2.parsed);
+  CHECK(s2.realized == s0.realized);
+  CHECK(s2.duration_s == doctest::Approx(s0.duration_s + 2.0).epsilon(1e-3));
+  CHECK(s2.frames == s0.frames + 60);
+}
+
 TEST_CASE("realize prints one summary line: duration, frames, behaviours realized, warnings") {
   const fs::path dir = scratch("summary");
   writeFile(dir / "talk.bml", kTalk);
