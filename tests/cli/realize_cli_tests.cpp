@@ -374,6 +374,12 @@ TEST_CASE("realize writes nothing and exits 1 when the document does not parse")
   CHECK(missing.status == 1);
   CHECK(missing.err.find("no_such.bml:1:1: error:") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "no_such.glb"));
+  // Next to a document that does parse, the run realizes that one and still exits 1.
+  writeFile(dir / "good.bml", kTalk);
+  const RunResult mixed = runAnima("realize good.bml broken.bml", dir.string());
+  CHECK(mixed.status == 1);
+  CHECK(fs::exists(dir / "good.glb"));
+  CHECK(summaryOf(mixed.out).realized == 4);
 }
 
 TEST_CASE("realize usage errors exit 2 and write nothing: --fps 0, an unknown option, no file") {
@@ -444,6 +450,41 @@ TEST_CASE("realize --lexicon adds a new lexeme that a document can use" * doctes
   for (size_t f = 0; f < arm.size(); ++f)
     for (size_t k = 0; k < 4; ++k) moved = std::max(moved, std::abs(arm[f][k].get<double>() - arm[0][k].get<double>()));
   CHECK(moved > 0.2);
+}
+
+// Defect (realizer/realize.cpp with cli/realize_command.cpp): realize()'s own diagnostics carry no
+// file, and the CLI prints them as `<input>:1:1: warning: ...` (CHARACTER_LACKS_CHANNEL for -c
+// RobotExpressive, DURATION_CAPPED for a run past 3600 s), against DESIGN.md's
+// `FILE:LINE:COLUMN` rule. Expected: the character's file for what it lacks, the document for
+// the cap.
+TEST_CASE("realize names a file in every diagnostic, not <input>" * doctest::skip()) {
+  const fs::path dir = scratch("diagnostic_files");
+  writeFile(dir / "talk.bml", kTalk);
+  writeFile(dir / "long.bml", bml(R"(<gaze id="z1" target="left" start="0" ready="1" relax="3990" end="4000"/>)"));
+  const std::string robot = std::string(ANIMA_TEST_DATA) + "/assets/RobotExpressive.glb";
+  const RunResult lacks = runAnima("realize -c '" + robot + "' talk.bml", dir.string());
+  CHECK(lacks.status == 0);
+  CHECK(lacks.err.find("CHARACTER_LACKS_CHANNEL") != std::string::npos);
+  CHECK(lacks.err.find("<input>") == std::string::npos);
+  CHECK(lacks.err.find(robot + ":") != std::string::npos);
+  const RunResult capped = runAnima("realize --fps 1 long.bml", dir.string());
+  CHECK(capped.status == 0);
+  CHECK(capped.err.find("DURATION_CAPPED") != std::string::npos);
+  CHECK(capped.err.find("<input>") == std::string::npos);
+  CHECK(capped.err.find("long.bml:") != std::string::npos);
+}
+
+TEST_CASE("realize caps a run at 3600 s with a warning") {
+  const fs::path dir = scratch("duration_cap");
+  writeFile(dir / "long.bml", bml(R"(<gaze id="z1" target="left" start="0" ready="1" relax="3990" end="4000"/>)"));
+  const RunResult r = runAnima("realize --fps 1 long.bml", dir.string());
+  CHECK(r.status == 0);
+  CHECK(r.err.find("[DURATION_CAPPED]") != std::string::npos);
+  const Summary s = summaryOf(r.out);
+  REQUIRE(s.parsed);
+  CHECK(s.duration_s == 3600.0);
+  CHECK(s.frames == 3601);
+  CHECK(s.warnings == 1);
 }
 
 TEST_CASE("realize --lexicon with a malformed file is an error at FILE:1:1, exit 1, nothing written") {
