@@ -20,7 +20,10 @@ CombinedCharacter combineCopies(const Character& one, std::span<const Placement>
     const int skin_base = static_cast<int>(c.skins.size());
     for (const Joint& j : one.joints) {
       Joint copy = j;
-      copy.parent = j.parent < 0 ? root : j.parent + joint_base;
+      // A skinned mesh node that was a root stays one: glTF ignores its parents' transforms
+      // (the skin's joints carry the placement), and validators warn when it has any.
+      const bool skinned_root = j.parent < 0 && j.mesh >= 0 && j.skin >= 0;
+      copy.parent = skinned_root ? -1 : j.parent < 0 ? root : j.parent + joint_base;
       if (copy.mesh >= 0) copy.mesh += mesh_base;
       if (copy.skin >= 0) copy.skin += skin_base;
       c.joints.push_back(std::move(copy));

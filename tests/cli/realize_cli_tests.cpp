@@ -427,11 +427,9 @@ TEST_CASE("realize --lexicon replaces a built-in lexeme with the user's poses") 
   CHECK(rotationChange(ta, tb, "leftUpperArm") < 1e-6);
 }
 
-// Defect (scheduler): the scheduler plans gestures from its own phase lexicon
-// (scheduler/lexicon.cpp) and drops a lexeme it does not know with CANNOT_CREATE_BEHAVIOR
-// before the realizer sees it, so a lexeme that only the user's --lexicon file defines is never
-// realized. Expected: the user's lexeme is planned with the type's default phases and realized.
-TEST_CASE("realize --lexicon adds a new lexeme that a document can use" * doctest::skip()) {
+// A lexeme only the user's --lexicon file defines borrows a built-in timing (LexemeResolver) and
+// is realized from its own poses.
+TEST_CASE("realize --lexicon adds a new lexeme that a document can use") {
   const fs::path dir = scratch("lexicon_new");
   writeFile(dir / "flourish.bml", bml(R"(<gesture id="g1" lexeme="FLOURISH" start="0.2"/>)"));
   writeFile(dir / "mine.json", kNewLexeme);
@@ -452,12 +450,9 @@ TEST_CASE("realize --lexicon adds a new lexeme that a document can use" * doctes
   CHECK(moved > 0.2);
 }
 
-// Defect (realizer/realize.cpp with cli/realize_command.cpp): realize()'s own diagnostics carry no
-// file, and the CLI prints them as `<input>:1:1: warning: ...` (CHARACTER_LACKS_CHANNEL for -c
-// RobotExpressive, DURATION_CAPPED for a run past 3600 s), against DESIGN.md's
-// `FILE:LINE:COLUMN` rule. Expected: the character's file for what it lacks, the document for
-// the cap.
-TEST_CASE("realize names a file in every diagnostic, not <input>" * doctest::skip()) {
+// realize()'s own diagnostics name a file: the character's for what it lacks, the document for
+// the cap (DESIGN.md's FILE:LINE:COLUMN rule).
+TEST_CASE("realize names a file in every diagnostic, not <input>") {
   const fs::path dir = scratch("diagnostic_files");
   writeFile(dir / "talk.bml", kTalk);
   writeFile(dir / "long.bml", bml(R"(<gaze id="z1" target="left" start="0" ready="1" relax="3990" end="4000"/>)"));

@@ -77,10 +77,13 @@ async function main() {
     process.exit(2);
   }
   const fps = timeline.fps;
-  const boneTracks = timeline.bones || {};
-  const morphTracks = timeline.morphs || {};
-  const firstBone = Object.values(boneTracks)[0];
-  const frames = firstBone ? firstBone.rotation.length : (Object.values(morphTracks)[0] || []).length;
+  // One character (top-level bones/morphs) or several ("characters": {ID: {...}}, each a copy of
+  // the character under a root node named ID).
+  const parts = timeline.characters
+    ? Object.entries(timeline.characters).map(([id, c]) => ({ id, boneTracks: c.bones || {}, morphTracks: c.morphs || {} }))
+    : [{ id: null, boneTracks: timeline.bones || {}, morphTracks: timeline.morphs || {} }];
+  const firstBone = Object.values(parts[0].boneTracks)[0];
+  const frames = firstBone ? firstBone.rotation.length : (Object.values(parts[0].morphTracks)[0] || []).length;
   const summary = { ok: false, frames, bones: 0, morphs: 0, max_rotation: 0, max_translation: 0, max_weight: 0 };
 
   // The validator.
@@ -128,23 +131,39 @@ async function main() {
     });
   }
 
-  // Humanoid bone -> glTF node index.
+  // Humanoid bone -> node name (the first copy's names; every copy has the same).
   if (!boneNames) {
     const hb = json.extensions && json.extensions.VRMC_vrm && json.extensions.VRMC_vrm.humanoid &&
       json.extensions.VRMC_vrm.humanoid.humanBones;
     boneNames = {};
     if (hb) for (const [b, v] of Object.entries(hb)) { if (nodes[v.node]) boneNames[b] = nodes[v.node].name; }
-    else for (const b of Object.keys(boneTracks)) boneNames[b] = b;
+    else for (const b of Object.keys(parts[0].boneTracks)) boneNames[b] = b;
   }
+  // Nodes of one character: everything, or the subtree under the root node named by its id.
+  const subtree = (id) => {
+    if (id === null) return nodes.map((_, i) => i);
+    const root = nodes.findIndex((n) => n.name === id);
+    if (root < 0) return [];
+    const out = [];
+    const stack = [root];
+    while (stack.length) {
+      const i = stack.pop();
+      out.push(i);
+      for (const c of nodes[i].children || []) stack.push(c);
+    }
+    // Skinned mesh nodes stay scene roots; they belong to the copy whose joints skin them.
+    const inside = new Set(out);
+    nodes.forEach((n, i) => {
+      if (n.mesh !== undefined && n.skin !== undefined && !inside.has(i)) {
+        const js = (json.skins[n.skin] || {}).joints || [];
+        if (js.length && inside.has(js[0])) out.push(i);
+      }
+    });
+    return out.sort((a, b) => a - b);
+  };
   // Names need not be unique (RobotExpressive has a mesh node and a bone both named Torso): a
   // skin's joint wins over another node of the same name.
   const joints = new Set((json.skins || []).flatMap((s) => s.joints));
-  const nodeIndexOf = new Map();
-  nodes.forEach((n, i) => {
-    if (n.name === undefined) return;
-    const prev = nodeIndexOf.get(n.name);
-    if (prev === undefined || (!joints.has(prev) && joints.has(i))) nodeIndexOf.set(n.name, i);
-  });
 
   const gltf = await parseGlb(buf);
   const scene = gltf.scene;
@@ -154,24 +173,44 @@ async function main() {
     if (a && a.nodes !== undefined && !objectOfNode.has(a.nodes)) objectOfNode.set(a.nodes, o);
   });
   const bones = [];
-  for (const [b, track] of Object.entries(boneTracks)) {
-    const node = nodeIndexOf.get(boneNames[b]);
-    const o = node === undefined ? undefined : objectOfNode.get(node);
-    if (!o) { fail('bone', `timeline bone ${b} has no node in the GLB (${boneNames[b]})`); continue; }
-    if (track.rotation.length !== frames) fail('bone', `${b} has ${track.rotation.length} rotations, not ${frames}`);
-    bones.push({ name: b, object: o, track });
-  }
-  for (const b of Object.keys(boneNames)) if (!boneTracks[b]) fail('bone', `humanoid bone ${b} is not in the timeline`);
-  const morphs = new Map();
-  scene.traverse((o) => {
-    if (!o.morphTargetDictionary) return;
-    for (const [name, i] of Object.entries(o.morphTargetDictionary)) {
-      if (!morphs.has(name)) morphs.set(name, []);
-      morphs.get(name).push([o, i]);
+  const morphs = new Map();  // "id/name" -> [[object, index]], with the track to compare
+  for (const part of parts) {
+    const mine = subtree(part.id);
+    if (part.id !== null && mine.length === 0) fail('character', `no root node named ${part.id}`);
+    const nodeIndexOf = new Map();
+    for (const i of mine) {
+      const n = nodes[i];
+      if (n.name === undefined) continue;
+      const prev = nodeIndexOf.get(n.name);
+      if (prev === undefined || (!joints.has(prev) && joints.has(i))) nodeIndexOf.set(n.name, i);
     }
-  });
-  for (const name of Object.keys(morphTracks)) if (!morphs.has(name)) fail('morph', `timeline target ${name} is on no mesh three.js loaded`);
-  for (const name of morphs.keys()) if (!morphTracks[name]) fail('morph', `target ${name} is not in the timeline`);
+    const who = part.id === null ? '' : `${part.id}/`;
+    for (const [b, track] of Object.entries(part.boneTracks)) {
+      const node = nodeIndexOf.get(boneNames[b]);
+      const o = node === undefined ? undefined : objectOfNode.get(node);
+      if (!o) { fail('bone', `timeline bone ${who}${b} has no node in the GLB (${boneNames[b]})`); continue; }
+      if (track.rotation.length !== frames) fail('bone', `${who}${b} has ${track.rotation.length} rotations, not ${frames}`);
+      bones.push({ name: who + b, object: o, track });
+    }
+    for (const b of Object.keys(boneNames)) if (!part.boneTracks[b]) fail('bone', `humanoid bone ${who}${b} is not in the timeline`);
+    const found = new Map();
+    for (const i of mine) {
+      const o = objectOfNode.get(i);
+      if (!o) continue;
+      o.traverse((x) => {
+        if (!x.morphTargetDictionary) return;
+        for (const [name, k] of Object.entries(x.morphTargetDictionary)) {
+          if (!found.has(name)) found.set(name, []);
+          if (!found.get(name).some(([y, j]) => y === x && j === k)) found.get(name).push([x, k]);
+        }
+      });
+    }
+    for (const name of Object.keys(part.morphTracks)) if (!found.has(name)) fail('morph', `timeline target ${who}${name} is on no mesh three.js loaded`);
+    for (const [name, list] of found) {
+      if (!part.morphTracks[name]) fail('morph', `target ${who}${name} is not in the timeline`);
+      else morphs.set(who + name, { list, want: part.morphTracks[name] });
+    }
+  }
   summary.bones = bones.length;
   summary.morphs = morphs.size;
 
@@ -197,9 +236,7 @@ async function main() {
           if (dt > kTolerance) fail('translation', `${name} frame ${i}: three.js [${p}] timeline [${w}]`);
         }
       }
-      for (const [name, list] of morphs) {
-        const want = morphTracks[name];
-        if (!want) continue;
+      for (const [name, { list, want }] of morphs) {
         const have = Math.max(...list.map(([o, k]) => o.morphTargetInfluences[k] || 0));
         const d = Math.abs(have - want[i]);
         summary.max_weight = Math.max(summary.max_weight, d);
