@@ -98,6 +98,24 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/realizer/data/gestures_data.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/gestures_data.cpp @ONLY)
 target_sources(anima_realizer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/gestures_data.cpp)
 
+# Audio files, resampling, mixing and live output; OpenAL stays inside this target.
+find_package(OpenAL REQUIRED)
+anima_module(anima_audio audio)
+anima_link(anima_audio PRIVATE OpenAL::OpenAL)
+
+# Speech synthesis (Flite, BSD-like: speech/NOTICE) and prerecorded speech; libflite stays inside.
+find_path(ANIMA_FLITE_INCLUDE_DIR flite/flite.h REQUIRED)
+set(ANIMA_FLITE_LIBRARIES)
+foreach(lib flite_cmu_us_kal flite_cmu_us_kal16 flite_cmu_us_awb flite_cmu_us_rms flite_cmu_us_slt
+            flite_usenglish flite_cmulex flite)
+  find_library(ANIMA_LIB_${lib} ${lib} REQUIRED)
+  list(APPEND ANIMA_FLITE_LIBRARIES ${ANIMA_LIB_${lib}})
+endforeach()
+anima_module(anima_speech speech)
+anima_link(anima_speech PUBLIC anima_scheduler anima_markup anima_face anima_audio PRIVATE ${ANIMA_FLITE_LIBRARIES})
+target_include_directories(anima_speech SYSTEM PRIVATE ${ANIMA_FLITE_INCLUDE_DIR})
+target_link_libraries(anima_speech PRIVATE nlohmann_json::nlohmann_json)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})
 target_link_libraries(anima PRIVATE anima_realizer nlohmann_json::nlohmann_json CLI11::CLI11)

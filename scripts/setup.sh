@@ -9,7 +9,7 @@ if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
 packages=(
   build-essential cmake ninja-build pkg-config git
   clang lld libclang-rt-dev
-  libpugixml-dev libglm-dev libtinygltf-dev libopenal-dev doctest-dev
+  libpugixml-dev libglm-dev libtinygltf-dev libopenal-dev flite1-dev doctest-dev
   libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libxml2-utils
 )
