@@ -1,0 +1,255 @@
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "speech/flite_speech_timing.h"
+#include "speech/flite_voice.h"
+#include "speech/voices.h"
+
+using namespace anima;
+using namespace anima::speech;
+
+namespace {
+
+markup::Behavior speechOf(std::string text) {
+  markup::Behavior b;
+  b.id = "s1";
+  b.type = markup::BehaviorType::Speech;
+  b.text = std::move(text);
+  return b;
+}
+
+void addMarker(markup::Behavior& b, std::string id, uint32_t word_index) {
+  markup::SpeechMarker m;
+  m.id = std::move(id);
+  m.word_index = word_index;
+  b.markers.push_back(m);
+}
+
+double rms(const std::vector<float>& s, size_t from, size_t to) {
+  double e = 0;
+  to = std::min(to, s.size());
+  for (size_t i = from; i < to; ++i) e += static_cast<double>(s[i]) * s[i];
+  return to > from ? std::sqrt(e / static_cast<double>(to - from)) : 0.0;
+}
+
+// Median F0 (Hz) over voiced 40 ms frames by autocorrelation, 60-400 Hz.
+double medianF0(const SpeechAudio& a) {
+  const int sr = a.sample_rate_hz;
+  const size_t win = static_cast<size_t>(sr * 0.04);
+  const double overall = rms(a.samples, 0, a.samples.size());
+  std::vector<double> f0s;
+  for (size_t f = 0; f + win + sr / 60 < a.samples.size(); f += win) {
+    if (rms(a.samples, f, f + win) < overall) continue;
+    double best = 0;
+    int best_lag = 0;
+    for (int lag = sr / 400; lag <= sr / 60; ++lag) {
+      double c = 0, n0 = 0, n1 = 0;
+      for (size_t k = 0; k < win; ++k) {
+        c += a.samples[f + k] * a.samples[f + k + static_cast<size_t>(lag)];
+        n0 += a.samples[f + k] * a.samples[f + k];
+        n1 += a.samples[f + k + static_cast<size_t>(lag)] * a.samples[f + k + static_cast<size_t>(lag)];
+      }
+      const double r = c / std::sqrt(n0 * n1 + 1e-12);
+      if (r > best) {
+        best = r;
+        best_lag = lag;
+      }
+    }
+    if (best > 0.5) f0s.push_back(static_cast<double>(sr) / best_lag);
+  }
+  if (f0s.empty()) return 0;
+  std::sort(f0s.begin(), f0s.end());
+  return f0s[f0s.size() / 2];
+}
+
+const char* kSentence = "Welcome to my humble abode, said the old man. How are you today?";
+
+}  // namespace
+
+TEST_SUITE("speech") {
+  TEST_CASE("debianShipsFiveFliteVoicesAndEachOpensAndSpeaks") {
+    CHECK(fliteVoiceNames().size() == 5);
+    for (std::string_view name : fliteVoiceNames()) {
+      CAPTURE(name);
+      const std::optional<FliteVoice> v = FliteVoice::open(name);
+      REQUIRE(v.has_value());
+      CHECK(v->name() == name);
+      const SpeechAudio a = v->renderText("Hello world.");
+      CHECK(a.sample_rate_hz == v->sampleRate());
+      CHECK(a.duration_s > 0.3);
+      CHECK(a.duration_s < 2.0);
+    }
+    CHECK(FliteVoice::open("cmu_us_SLT")->name() == "slt");
+    CHECK_FALSE(FliteVoice::open("espeak").has_value());
+  }
+
+  TEST_CASE("wordAndMarkerTimesAreMonotonicInsideTheAudioAndAtFlitesWordStarts") {
+    markup::Behavior b = speechOf(kSentence);
+    addMarker(b, "tm0", 0);
+    addMarker(b, "tm3", 3);
+    addMarker(b, "tm7", 7);
+    addMarker(b, "end", 13);
+    const SpeechAudio a = FliteVoice().render(b);
+    REQUIRE(a.word_starts_s.size() == 13);
+    CHECK(a.word_starts_s[0] == 0.0);
+    for (size_t i = 1; i < a.word_starts_s.size(); ++i) CHECK(a.word_starts_s[i] > a.word_starts_s[i - 1]);
+    CHECK(a.word_starts_s.back() < a.duration_s);
+    REQUIRE(a.marker_s.size() == 4);
+    CHECK(a.marker_s[0] == a.word_starts_s[0]);
+    CHECK(a.marker_s[1] == a.word_starts_s[3]);
+    CHECK(a.marker_s[2] == a.word_starts_s[7]);
+    CHECK(a.marker_s[3] == a.duration_s);
+    CHECK(a.duration_s == doctest::Approx(static_cast<double>(a.samples.size()) / a.sample_rate_hz));
+    // The comma and the full stop are pauses inside the speech: phones "pau" at those places.
+    const auto pau = std::count_if(a.phones.begin(), a.phones.end(), [](const SpeechPhone& p) { return p.name == "pau"; });
+    CHECK(pau >= 2);
+    // The timing interface answers the same times.
+    FliteSpeechTiming timing;
+    const scheduler::SpeechTimes t = timing.time(b);
+    CHECK(t.duration_s == a.duration_s);
+    CHECK(t.marker_s == a.marker_s);
+  }
+
+  TEST_CASE("flitesLeadingAndTrailingPausesAreTrimmed") {
+    const SpeechAudio a = FliteVoice().renderText("Welcome home, my friend.");
+    const size_t n30 = static_cast<size_t>(0.03 * a.sample_rate_hz);
+    const double overall = rms(a.samples, 0, a.samples.size());
+    // Speech-level energy at once (Flite's own wave starts with ~0.22 s of pause).
+    CHECK(rms(a.samples, 0, n30) > 0.2 * overall);
+    REQUIRE(!a.phones.empty());
+    CHECK(a.phones.front().name != "pau");
+    CHECK(a.phones.back().name != "pau");
+    // Welcome home my friend: about a second and a half of speech, not 2.3 s of Flite's wave.
+    CHECK(a.duration_s < 2.0);
+  }
+
+  TEST_CASE("phonesAreContiguousAndCoverTheAudio") {
+    for (std::string_view voice : {"kal16", "slt"}) {
+      const SpeechAudio a = FliteVoice::open(voice)->renderText(kSentence);
+      REQUIRE(!a.phones.empty());
+      CHECK(a.phones.front().start_s == 0.0);
+      CHECK(a.phones.back().end_s == a.duration_s);
+      for (size_t i = 0; i < a.phones.size(); ++i) {
+        CHECK(a.phones[i].end_s > a.phones[i].start_s);
+        if (i > 0) CHECK(a.phones[i].start_s == a.phones[i - 1].end_s);
+        CHECK((face::visemeOfPhone(a.phones[i].name).has_value() || a.phones[i].name == "hh"));
+      }
+      std::vector<face::TimedPhone> timed;
+      appendTimedPhones(a, 2.0, timed);
+      std::vector<face::VisemeKey> keys;
+      face::visemesFromPhones(timed, keys);
+      CHECK(face::validVisemeKeys(keys));
+      CHECK(keys.front().start_s == doctest::Approx(2.0));
+    }
+  }
+
+  TEST_CASE("theSameInputGivesTheSameSamples") {
+    const SpeechAudio a = FliteVoice().renderText(kSentence);
+    const SpeechAudio b = FliteVoice().renderText(kSentence);
+    CHECK(a.samples == b.samples);
+    CHECK(a.word_starts_s == b.word_starts_s);
+    const SpeechAudio c = FliteVoice::open("slt")->renderText(kSentence);
+    const SpeechAudio d = FliteVoice::open("slt")->renderText(kSentence);
+    CHECK(c.samples == d.samples);
+  }
+
+  TEST_CASE("aRateProsodyOfOneHalfMakesTheSpeechAboutTwiceAsLong") {
+    markup::Behavior b = speechOf(kSentence);
+    const SpeechAudio normal = FliteVoice().render(b);
+    b.prosody.push_back({0, 13, "rate", "-50%", 0.5});
+    const SpeechAudio slow = FliteVoice().render(b);
+    CHECK(slow.duration_s / normal.duration_s == doctest::Approx(2.0).epsilon(0.15));
+    // Over half the words only: only their part stretches.
+    markup::Behavior half = speechOf(kSentence);
+    half.prosody.push_back({7, 13, "rate", "-50%", 0.5});
+    const SpeechAudio h = FliteVoice().render(half);
+    CHECK(h.word_starts_s[6] == doctest::Approx(normal.word_starts_s[6]).epsilon(0.05));
+    CHECK(h.duration_s - h.word_starts_s[7] ==
+          doctest::Approx(2.0 * (normal.duration_s - normal.word_starts_s[7])).epsilon(0.2));
+  }
+
+  TEST_CASE("pitchProsodyRaisesTheF0AndVolumeScalesTheSamples") {
+    markup::Behavior b = speechOf("Welcome to my humble abode.");
+    const SpeechAudio normal = FliteVoice().render(b);
+    b.prosody.push_back({0, 5, "pitch", "+40%", 1.4});
+    const SpeechAudio high = FliteVoice().render(b);
+    CHECK(medianF0(high) > 1.2 * medianF0(normal));
+    markup::Behavior v = speechOf("Welcome to my humble abode.");
+    v.prosody.push_back({0, 5, "volume", "soft", 0.5});
+    const SpeechAudio soft = FliteVoice().render(v);
+    REQUIRE(soft.samples.size() == normal.samples.size());
+    CHECK(rms(soft.samples, 0, soft.samples.size()) ==
+          doctest::Approx(0.5 * rms(normal.samples, 0, normal.samples.size())).epsilon(0.02));
+  }
+
+  TEST_CASE("aBreakProsodyInsertsAPauseOfItsLengthBeforeItsWord") {
+    const SpeechAudio normal = FliteVoice().renderText(kSentence);
+    markup::Behavior b = speechOf(kSentence);
+    b.prosody.push_back({3, 3, "break", "700ms", 1.0});  // "my | humble": no pause of Flite's there
+    const SpeechAudio paused = FliteVoice().render(b);
+    const double gap = paused.word_starts_s[3] - paused.word_starts_s[2];
+    CHECK(gap == doctest::Approx(normal.word_starts_s[3] - normal.word_starts_s[2] + 0.7).epsilon(0.1));
+    CHECK(paused.duration_s == doctest::Approx(normal.duration_s + 0.7).epsilon(0.05));
+    CHECK(paused.phones.size() > normal.phones.size());
+  }
+
+  TEST_CASE("twoVoicesDifferInSamplesAndPitch") {
+    const SpeechAudio kal = FliteVoice::open("kal16")->renderText("Welcome to my humble abode.");
+    const SpeechAudio slt = FliteVoice::open("slt")->renderText("Welcome to my humble abode.");
+    CHECK(kal.samples != slt.samples);
+    const double f_kal = medianF0(kal), f_slt = medianF0(slt);
+    CAPTURE(f_kal);
+    CAPTURE(f_slt);
+    CHECK(f_slt > 1.3 * f_kal);  // a female and a male voice
+  }
+
+  TEST_CASE("speechTimingSynthesizesEachSpeechOnce") {
+    FliteSpeechTiming timing;
+    markup::Behavior b = speechOf("Good morning.");
+    scheduler::SpeechTimes t;
+    timing.time(b, t);
+    timing.time(b, t);
+    const auto audio = timing.audio(b);
+    CHECK(timing.syntheses() == 1);
+    CHECK(audio->duration_s == t.duration_s);
+    b.prosody.push_back({0, 2, "rate", "fast", 1.25});
+    timing.time(b, t);
+    CHECK(timing.syntheses() == 2);
+    CHECK(t.duration_s < audio->duration_s);
+    // A character's own voice.
+    timing.setVoice("alice", *FliteVoice::open("slt"));
+    markup::Behavior a = speechOf("Good morning.");
+    a.character = "alice";
+    CHECK(timing.voiceFor(a).name() == "slt");
+    CHECK(timing.audio(a)->samples != audio->samples);
+  }
+
+  TEST_CASE("anEmptyOrPunctuationOnlySpeechHasNoSamplesAndItsMarkersAtZero") {
+    markup::Behavior b = speechOf("");
+    addMarker(b, "m", 0);
+    const SpeechAudio a = FliteVoice().render(b);
+    CHECK(a.samples.empty());
+    CHECK(a.duration_s == 0.0);
+    CHECK(a.marker_s == std::vector<double>{0.0});
+    const SpeechAudio p = FliteVoice().renderText("Yes -- no ...");
+    CHECK(p.word_starts_s.size() == 4);
+    CHECK(p.word_starts_s[1] == p.word_starts_s[2]);  // "--" starts with the next word
+  }
+
+  TEST_CASE("voicesAreAssignedDistinctlyInOrderOfAppearance") {
+    VoiceOptions o;
+    CHECK_FALSE(parseVoiceOption("bob=awb", o).has_value());
+    CHECK(parseVoiceOption("nobody", o)->find("unknown voice") != std::string::npos);
+    const std::vector<std::string> ids = {"alice", "bob", "carol", "alice"};
+    const std::vector<VoiceAssignment> v = assignVoices(ids, o);
+    REQUIRE(v.size() == 3);
+    CHECK(v[0].voice.name() == "kal16");
+    CHECK(v[1].voice.name() == "awb");
+    CHECK(v[2].voice.name() == "slt");
+    CHECK_FALSE(parseVoiceOption("rms", o).has_value());
+    CHECK(assignVoices(ids, o)[0].voice.name() == "rms");
+  }
+}
