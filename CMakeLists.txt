@@ -116,6 +116,8 @@ anima_module(anima_speech speech)
 anima_link(anima_speech PUBLIC anima_scheduler anima_markup anima_face anima_audio PRIVATE ${ANIMA_FLITE_LIBRARIES})
 target_include_directories(anima_speech SYSTEM PRIVATE ${ANIMA_FLITE_INCLUDE_DIR})
 target_link_libraries(anima_speech PRIVATE nlohmann_json::nlohmann_json)
+# The realizer plays and lip-syncs what the voice says.
+target_link_libraries(anima_realizer PUBLIC anima_speech)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})

@@ -1,5 +1,7 @@
 #include "cli/options.h"
 
+#include "speech/voices.h"
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
@@ -81,9 +83,28 @@ void addEventOption(CLI::App& command, std::vector<markup::ExternalEvent>& out) 
       ->allow_extra_args(false);
 }
 
+void addSpeechOptions(CLI::App& command, RunOptions& out) {
+  command.add_option("--tts", out.tts, "speech timing: flite (the voice, default) or text (the text model, no audio)")
+      ->check(CLI::IsMember({"flite", "text"}));
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--voice",
+          [&out](const std::vector<std::string>& values) {
+            for (const auto& v : values) {
+              speech::VoiceOptions check;
+              if (auto error = speech::parseVoiceOption(v, check)) throw CLI::ValidationError("--voice: " + *error);
+              out.voices.push_back(v);
+            }
+          },
+          "a Flite voice (kal16, kal, awb, rms, slt) for every character, or ID=NAME for one (repeatable)")
+      ->type_name("NAME|ID=NAME")
+      ->allow_extra_args(false);
+}
+
 void addRunOptions(CLI::App& command, RunOptions& out) {
   addSceneOption(command, out.scene_path);
   addEventOption(command, out.events);
+  addSpeechOptions(command, out);
   addTimedFiles(command, out.files);
 }
 

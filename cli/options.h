@@ -26,6 +26,8 @@ struct RunOptions {
   std::vector<Submission> files;
   std::vector<markup::ExternalEvent> events;
   std::optional<std::string> scene_path;
+  std::string tts = "flite";         // speech timing: "flite" (the voice) or "text" (the text model)
+  std::vector<std::string> voices;   // --voice NAME or ID=NAME, in order
 };
 
 // FILE[@T]... as required positionals. A suffix that is not a non-negative number of seconds
@@ -35,7 +37,9 @@ void addTimedFiles(CLI::App& command, std::vector<Submission>& out);
 void addSceneOption(CLI::App& command, std::optional<std::string>& out);
 // --event NAME=VALUE[@T], repeatable, one value per occurrence (so files may follow it).
 void addEventOption(CLI::App& command, std::vector<markup::ExternalEvent>& out);
-// All three, into one RunOptions.
+// --tts flite|text and --voice NAME / --voice ID=NAME (repeatable).
+void addSpeechOptions(CLI::App& command, RunOptions& out);
+// All of them, into one RunOptions.
 void addRunOptions(CLI::App& command, RunOptions& out);
 
 // Reads a whole file ("-" = stdin). nullopt when it cannot be read.

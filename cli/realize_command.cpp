@@ -10,6 +10,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "audio/mixer.h"
+#include "audio/wav.h"
 #include "character/bvh_writer.h"
 #include "character/default_character.h"
 #include "character/gltf_reader.h"
@@ -76,12 +78,11 @@ int realizeMain(const RealizeArgs& a) {
     ch = &loaded;
   }
 
-  auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon));
+  std::shared_ptr<const speech::FliteSpeechTiming> tts;
+  auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon), &tts);
   if (!run_session) return 1;
   const realizer::SessionResult session = run_session->finish();
   printDiagnostics(session);
-  if (!a.wav_path.empty())
-    std::cerr << "anima: no speech audio yet (speech timing comes from the text model); " << a.wav_path << " not written\n";
 
   realizer::RealizeOptions ropt;
   ropt.fps = a.fps;
@@ -89,6 +90,7 @@ int realizeMain(const RealizeArgs& a) {
   ropt.seed = a.seed;
   ropt.lexicon = &lexicon;
   ropt.scene = &*scene;
+  ropt.tts = tts.get();
   const bool tty = isatty(STDERR_FILENO) != 0;
   markup::Diagnostics realize_diagnostics;
   if (tty) {
@@ -128,6 +130,33 @@ int realizeMain(const RealizeArgs& a) {
     std::cerr << character::formatError(out, s.error()) << '\n';
     return 1;
   }
+  // The speech audio, aligned with clock 0: next to the GLB unless --wav says where.
+  if (!r.audio.empty()) {
+    std::vector<audio::MixInput> inputs;
+    for (const auto& clip : r.audio) {
+      audio::MixInput in;
+      in.sample_rate_hz = clip.audio->sample_rate_hz;
+      in.start_s = clip.start_s;
+      size_t n = clip.audio->samples.size();
+      if (clip.cut_s < realizer::kNever)
+        n = std::min(n, static_cast<size_t>(std::max(0.0, clip.cut_s - clip.start_s) * in.sample_rate_hz));
+      in.samples = std::span<const float>(clip.audio->samples.data(), n);
+      inputs.push_back(in);
+    }
+    audio::MixOptions mo;
+    mo.sample_rate_hz = 22050;
+    mo.min_duration_s = r.duration_s;
+    const audio::MixResult mixed = audio::mixSpeeches(inputs, mo);
+    if (!mixed.warning.empty()) std::cerr << "anima: " << mixed.warning << '\n';
+    const std::string wav = !a.wav_path.empty() ? a.wav_path : std::filesystem::path(out).replace_extension(".wav").string();
+    if (auto error = audio::writeWav(wav, mixed.audio)) {
+      std::cerr << wav << ":1:1: error: " << error->message << " [IO_ERROR]\n";
+      return 1;
+    }
+  } else if (!a.wav_path.empty()) {
+    std::cerr << a.run.files.front().path << ":1:1: warning: no speech audio (" << (a.run.tts == "text" ? "--tts text" : "nothing was said")
+              << "); " << a.wav_path << " not written [NO_AUDIO]\n";
+  }
   if (!a.timeline_path.empty() && !writeText(a.timeline_path, realizer::timelineJson(r, *ch, feedback))) {
     std::cerr << a.timeline_path << ":1:1: error: cannot write the timeline [IO_ERROR]\n";
     return 1;
@@ -165,7 +194,7 @@ void addRealizeCommand(CLI::App& app, int& exit_status) {
   command->add_option("--timeline", a->timeline_path, "also write the timeline JSON here");
   command->add_option("--bvh", a->bvh_path, "also write the skeleton motion as BVH here");
   command->add_option("--feedback", a->feedback_path, "also write the BML feedback lines here");
-  command->add_option("--wav", a->wav_path, "the speech audio (once a voice is built)");
+  command->add_option("--wav", a->wav_path, "the speech audio (default: next to the GLB, when a voice spoke)");
   command->add_option("--lexicon", a->lexicon_path, "the user's gestures (JSON, the format of realizer/data/gestures.json), over the built-in ones");
   command->add_option("--seed", a->seed, "the idle layer's pseudo-random choices (default 1)");
   command->add_flag("--no-idle", [a](std::int64_t) { a->idle = false; }, "no breathing, saccades, drift or weight shift");

@@ -6,10 +6,12 @@
 
 #include "markup/diagnostics.h"
 #include "markup/reader.h"
+#include "speech/voices.h"
 
 namespace anima::cli {
 
-std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_ptr<const realizer::LexemeResolver> lexemes) {
+std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_ptr<const realizer::LexemeResolver> lexemes,
+                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts) {
   auto scene = loadScene(args.scene_path);
   if (!scene) return std::nullopt;
   std::vector<Submission> files = args.files;
@@ -18,6 +20,7 @@ std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_
   for (const auto& f : files) bytes.push_back(readFile(f.path));
   // A gaze or pointing target may name another character of the run (it means that character's
   // head): every character the documents name is a target, unless the scene defines the name.
+  std::vector<std::string> characters;
   for (size_t i = 0; i < files.size(); ++i) {
     if (!bytes[i]) continue;
     markup::ReadOptions ro;
@@ -25,7 +28,9 @@ std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_
     markup::Diagnostics scratch;
     const markup::Document doc = markup::readDocument(*bytes[i], ro, scratch);
     auto add = [&](const std::string& id) {
-      if (!id.empty() && !scene->has(id)) scene->targets[id] = {0.0, 1.6, 1.0};
+      if (id.empty()) return;
+      if (std::find(characters.begin(), characters.end(), id) == characters.end()) characters.push_back(id);
+      if (!scene->has(id)) scene->targets[id] = {0.0, 1.6, 1.0};
     };
     for (const auto& block : doc.blocks) {
       add(block.character);
@@ -36,6 +41,14 @@ std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_
   options.scene = std::move(*scene);
   options.events = args.events;
   options.lexemes = std::move(lexemes);
+  if (args.tts == "flite") {
+    speech::VoiceOptions voices;
+    for (const auto& v : args.voices) speech::parseVoiceOption(v, voices);  // checked when parsed
+    auto tts = std::make_shared<speech::FliteSpeechTiming>(voices.all ? *voices.all : speech::FliteVoice());
+    for (const auto& a : speech::assignVoices(characters, voices)) tts->setVoice(a.character, a.voice);
+    options.speech = tts;
+    if (out_tts) *out_tts = tts;
+  }
   std::optional<realizer::Session> session(std::in_place, std::move(options));
   for (size_t i = 0; i < files.size(); ++i) {
     const Submission& f = files[i];

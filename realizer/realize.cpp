@@ -24,10 +24,18 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
   for (const FaceItem& f : run.faces)
     if (f.character == index) face.programs.push_back(f.program);
   std::vector<face::VisemeKey> keys;
+  std::vector<face::TimedPhone> phones;
   for (const SpeechProgram& sp : run.speeches) {
     if (sp.character != index) continue;
     keys.clear();
-    face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
+    if (sp.audio) {
+      // The voice's own phones, on the plan's clock.
+      phones.clear();
+      for (const auto& ph : sp.audio->phones) phones.push_back({sp.planned(ph.start_s), sp.planned(ph.end_s), ph.name});
+      face::visemesFromPhones(phones, keys);
+    } else {
+      face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
+    }
     for (const auto& k : keys) {
       if (k.start_s >= sp.cut_s) break;
       face::VisemeKey cut = k;
@@ -62,7 +70,10 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   CompileOptions copt;
   copt.scene = options.scene;
   copt.lexicon = &lexicon;
+  copt.tts = options.tts;
   CompiledRun run = compileRun(plans, copt, diagnostics);
+  for (const SpeechProgram& sp : run.speeches)
+    if (sp.audio) out.audio.push_back({sp.audio, sp.start_s, sp.cut_s, sp.character});
   out.realized = run.realized;
   out.characters = run.characters;
 

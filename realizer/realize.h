@@ -28,6 +28,7 @@ struct RealizeOptions {
   const GestureLexicon* lexicon = nullptr;  // nullptr: the built-in lexicon
   const scheduler::Scene* scene = nullptr;  // nullptr: the default scene
   double max_duration_s = 3600.0;           // longer runs are cut here, with a warning
+  const speech::FliteSpeechTiming* tts = nullptr;  // the session's voice: lip sync from its phones, audio out
   // Called now and then with the fraction done (0..1), e.g. for a progress bar; may be empty.
   void (*progress)(double done01, void* user) = nullptr;
   void* progress_user = nullptr;
@@ -48,6 +49,14 @@ struct CharacterTrack {
   std::vector<VisemeEvent> visemes;
 };
 
+// A speech's audio on the realizer clock.
+struct SpeechClip {
+  std::shared_ptr<const speech::SpeechAudio> audio;
+  double start_s = 0.0;
+  double cut_s = kNever;  // interrupted: silent from here
+  int character = 0;
+};
+
 struct Realized {
   character::Animation animation;            // every character's joints, hips translation, morph weights
   // Several characters: the file holds one placed copy of the character per id.
@@ -55,6 +64,7 @@ struct Realized {
   std::vector<CharacterTrack> tracks;        // one per character, in order of first appearance
   std::vector<int> humanoid_joints;          // the first character's (tracks[0].humanoid_joints)
   std::vector<VisemeEvent> visemes;          // the first character's
+  std::vector<SpeechClip> audio;             // what the voice said, when a voice spoke
   double duration_s = 0.0;
   int realized = 0;                          // behaviours realized
   std::vector<std::string> characters;

@@ -87,6 +87,10 @@ void Session::submit(std::string_view bytes, const std::string& file, const std:
   markup::Diagnostics diags;
   markup::Document doc = markup::readDocument(bytes, ro, diags);
   options_.lexemes->apply(doc, diags);
+  // A speech speaks with its character's voice: one that inherits its block's says so.
+  for (auto& block : doc.blocks)
+    for (auto& b : block.behaviors)
+      if (b.type == markup::BehaviorType::Speech && b.character.empty()) b.character = block.character;
   const int reader_group = groups_;  // the group of the first block flushed below, if any
   for (auto& d : diags.items()) {
     if (d.file.empty()) d.file = file;

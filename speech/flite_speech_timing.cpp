@@ -1,5 +1,8 @@
 #include "speech/flite_speech_timing.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdio>
 
 namespace anima::speech {
@@ -49,10 +52,20 @@ std::shared_ptr<const SpeechAudio> FliteSpeechTiming::audio(const markup::Behavi
 
 void FliteSpeechTiming::time(const markup::Behavior& speech, scheduler::SpeechTimes& out) const {
   const std::shared_ptr<const SpeechAudio> a = audio(speech);
-  out.duration_s = a->duration_s;
+  // As the text model does: an explicit marker time (`<tm time>`, USC/ICT `<sync time>`) is an
+  // anchor the markup gives; the speech after it keeps its own length.
+  double end = a->duration_s;
   out.marker_s.clear();
-  for (const markup::SpeechMarker& m : speech.markers)
-    out.marker_s.push_back(m.word_index < a->word_starts_s.size() ? a->word_starts_s[m.word_index] : a->duration_s);
+  for (const markup::SpeechMarker& m : speech.markers) {
+    const double spoken = m.word_index < a->word_starts_s.size() ? a->word_starts_s[m.word_index] : a->duration_s;
+    if (std::isfinite(m.time_s)) {
+      out.marker_s.push_back(m.time_s);
+      end = std::max(end, m.time_s + (a->duration_s - spoken));
+    } else {
+      out.marker_s.push_back(spoken);
+    }
+  }
+  out.duration_s = end;
 }
 
 size_t FliteSpeechTiming::syntheses() const {

@@ -82,6 +82,18 @@ void offsetDirection(std::string_view d, float& yaw, float& pitch) {
 
 }  // namespace
 
+double SpeechProgram::planned(double x) const {
+  for (size_t i = 1; i < anchors.size(); ++i) {
+    if (x <= anchors[i].first || i + 1 == anchors.size()) {
+      const auto& a = anchors[i - 1];
+      const auto& c = anchors[i];
+      const double span = c.first - a.first;
+      return span > 1e-9 ? a.second + (c.second - a.second) * (x - a.first) / span : c.second;
+    }
+  }
+  return start_s + x;
+}
+
 CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const CompileOptions& options,
                        markup::Diagnostics& diagnostics) {
   CompiledRun run;
@@ -245,29 +257,25 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
           sp.end_s = p.t.end_s;
           sp.cut_s = p.cut_s;
           sp.text = beh.text;
-          // Word times: the text model's, mapped piecewise-linearly through the planned markers.
-          std::vector<double> natural = scheduler::TextSpeechModel::wordStarts(beh.text, beh.prosody);
+          // Word times: the voice's (or the text model's), mapped through the planned markers.
+          std::vector<double> natural;
+          if (options.tts) {
+            sp.audio = options.tts->audio(beh);
+            natural = sp.audio->word_starts_s;
+            natural.push_back(sp.audio->duration_s);
+          } else {
+            natural = scheduler::TextSpeechModel::wordStarts(beh.text, beh.prosody);
+          }
           const double total = natural.empty() ? 0.0 : natural.back();
-          std::vector<std::pair<double, double>> anchors = {{0.0, sp.start_s}};
+          sp.anchors = {{0.0, sp.start_s}};
           for (const auto& m : beh.markers) {
             const double at = times.at(m.id, std::nan(""));
             if (std::isnan(at) || m.word_index + 1 > natural.size()) continue;
-            anchors.push_back({natural[std::min<size_t>(m.word_index, natural.size() - 1)], at});
+            sp.anchors.push_back({natural[std::min<size_t>(m.word_index, natural.size() - 1)], at});
           }
-          anchors.push_back({total, sp.end_s});
-          std::sort(anchors.begin(), anchors.end());
-          auto map = [&](double x) {
-            for (size_t i = 1; i < anchors.size(); ++i) {
-              if (x <= anchors[i].first || i + 1 == anchors.size()) {
-                const auto& a = anchors[i - 1];
-                const auto& c = anchors[i];
-                const double span = c.first - a.first;
-                return span > 1e-9 ? a.second + (c.second - a.second) * (x - a.first) / span : c.second;
-              }
-            }
-            return sp.start_s;
-          };
-          for (size_t w = 0; w + 1 < natural.size(); ++w) sp.word_starts_s.push_back(map(natural[w]));
+          sp.anchors.push_back({total, sp.end_s});
+          std::sort(sp.anchors.begin(), sp.anchors.end());
+          for (size_t w = 0; w + 1 < natural.size(); ++w) sp.word_starts_s.push_back(sp.planned(natural[w]));
           run.speeches.push_back(std::move(sp));
           break;
         }

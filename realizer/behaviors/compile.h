@@ -3,6 +3,7 @@
 // sync times on the realizer clock, its parameters typed and its target resolved. Runs once per
 // run (or per submitted block, live); frames never look at the IR.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,17 +13,24 @@
 #include "realizer/behaviors/program.h"
 #include "scheduler/composer.h"
 #include "scheduler/plan.h"
+#include "speech/flite_speech_timing.h"
 #include "scheduler/scene.h"
 
 namespace anima::realizer {
 
-// A speech to be lip-synced: its words and the planned times of its words.
+// A speech to be lip-synced and heard: its words, the planned times of its words, and the
+// voice's audio when a voice spoke it.
 struct SpeechProgram {
   int character = 0;
   double start_s = 0.0, end_s = 0.0;  // realizer clock
   double cut_s = kNever;
   std::string text;
   std::vector<double> word_starts_s;  // one per whitespace-separated word, realizer clock
+  // Natural time (seconds after the speech's start, as spoken or as the text model says) ->
+  // realizer clock, piecewise linear through the planned markers: the plan may stretch speech.
+  std::vector<std::pair<double, double>> anchors;
+  std::shared_ptr<const speech::SpeechAudio> audio;  // null: the text model timed it (no audio)
+  double planned(double natural_s) const;
 };
 
 // A face behaviour (faceLexeme, faceFacs, faceShift, FML fap) compiled for face/.
@@ -44,6 +52,8 @@ struct CompiledRun {
 struct CompileOptions {
   const scheduler::Scene* scene = nullptr;  // targets; nullptr = the default scene
   const GestureLexicon* lexicon = nullptr;  // nullptr = the built-in one
+  // The voice that timed the speech (the session's SpeechTiming); nullptr = the text model.
+  const speech::FliteSpeechTiming* tts = nullptr;
 };
 
 // Warnings (a lexeme read as another, a fractional repetition) go to `diagnostics`, each with a

@@ -294,9 +294,11 @@ TEST_CASE("realize --fps 60 gives twice the frames of the default 30") {
   REQUIRE(sa.parsed);
   REQUIRE(sb.parsed);
   CHECK(sb.fps == 60.0);
-  CHECK(sa.duration_s == sb.duration_s);
-  // Frames are 0 .. duration inclusive: n - 1 intervals double.
-  CHECK(sb.frames - 1 == 2 * (sa.frames - 1));
+  // Frames are 0 .. the run's end inclusive: the intervals double (one more when the end falls
+  // between two 30 fps frames).
+  CHECK(std::abs(sa.duration_s - sb.duration_s) <= 1.0 / 30 + 1e-9);
+  CHECK(sb.frames - 1 >= 2 * (sa.frames - 1));
+  CHECK(sb.frames - 1 <= 2 * (sa.frames - 1) + 1);
   const auto ta = readJson(dir / "at30.timeline.json"), tb = readJson(dir / "at60.timeline.json");
   CHECK(tb["fps"] == 60);
   CHECK(timelineFrames(tb) == static_cast<size_t>(sb.frames));
