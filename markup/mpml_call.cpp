@@ -3,7 +3,7 @@
 // original argument lists are not documented anywhere readable.
 #include "markup/detail/mpml_call.h"
 
-#include "markup/detail/xml.h"
+#include "markup/detail/text.h"
 
 namespace anima::markup::detail {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "markup/detail/xml.h"
+#include "markup/detail/text.h"
 
 namespace anima::markup {
 namespace {

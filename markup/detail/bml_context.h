@@ -12,7 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "markup/detail/xml.h"
+#include "markup/detail/xml_source.h"
 #include "markup/ir.h"
 #include "markup/reader.h"
 

@@ -3,7 +3,7 @@
 // Readers take Diagnostics& and keep going past recoverable errors (drop the behaviour, keep
 // the block). Each lives in its own .cpp (bml_reader.cpp, fml_reader.cpp, ...).
 
-#include "markup/detail/xml.h"
+#include "markup/detail/xml_source.h"
 #include "markup/ir.h"
 #include "markup/reader.h"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "markup/behavior_types.h"
-#include "markup/detail/xml.h"
+#include "markup/detail/xml_source.h"
 #include "markup/reader.h"
 
 namespace {

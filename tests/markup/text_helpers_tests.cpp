@@ -1,4 +1,4 @@
-// The readers' text helpers (markup/detail/xml.h): each fast path against the general form it
+// The readers' text helpers (markup/detail/text.h): each fast path against the general form it
 // stands for, on inputs chosen to fall on both sides of the fast path's conditions.
 #include <doctest/doctest.h>
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "markup/detail/xml.h"
+#include "markup/detail/text.h"
 
 namespace {
 

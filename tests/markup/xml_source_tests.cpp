@@ -1,4 +1,4 @@
-// The document scan under every reader (markup/detail/xml.cpp): NUL and UTF-8 checks, the depth
+// The document scan under every reader (markup/detail/line_index.cpp, markup/detail/xml_source.cpp): NUL and UTF-8 checks, the depth
 // limit, line:column positions and the '&' / '\r' that decide pugixml's options, checked against
 // their plain definitions wherever a bad byte or a marker falls relative to the scan's chunks.
 #include <doctest/doctest.h>
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "markup/detail/xml.h"
+#include "markup/detail/xml_source.h"
 #include "markup/reader.h"
 
 namespace {
