@@ -1,6 +1,7 @@
-// The document scan under every reader (markup/detail/line_index.cpp, markup/detail/xml_source.cpp): NUL and UTF-8 checks, the depth
-// limit, line:column positions and the '&' / '\r' that decide pugixml's options, checked against
-// their plain definitions wherever a bad byte or a marker falls relative to the scan's chunks.
+// The document scan under every reader (markup/detail/line_index.cpp, xml_source.cpp): NUL and
+// UTF-8 checks, the depth limit, line:column positions and the '&' / '\r' that decide pugixml's
+// options, checked against their plain definitions wherever a bad byte or a marker falls relative
+// to the scan's chunks.
 #include <doctest/doctest.h>
 
 #include <string>
