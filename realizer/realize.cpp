@@ -33,8 +33,23 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
       phones.clear();
       for (const auto& ph : sp.audio->phones) phones.push_back({sp.planned(ph.start_s), sp.planned(ph.end_s), ph.name});
       face::visemesFromPhones(phones, keys);
+      // The timeline lists each phone's viseme at the phone's start; the second half of a
+      // diphthong (ay = aa then ih) shapes the mouth but is no phone of its own.
+      if (out_visemes) {
+        size_t ph = 0;
+        for (const auto& k : keys) {
+          while (ph < phones.size() && phones[ph].start_s < k.start_s - 1e-9) ++ph;
+          const bool at_phone = ph < phones.size() && std::abs(phones[ph].start_s - k.start_s) <= 1e-9;
+          if (at_phone && k.viseme != face::Viseme::sil && k.start_s < sp.cut_s)
+            out_visemes->push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
+        }
+      }
     } else {
       face::visemesFromText(sp.text, sp.word_starts_s, sp.end_s, keys);
+      if (out_visemes)
+        for (const auto& k : keys)
+          if (k.viseme != face::Viseme::sil && k.start_s < sp.cut_s)
+            out_visemes->push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
     }
     for (const auto& k : keys) {
       if (k.start_s >= sp.cut_s) break;
@@ -46,8 +61,7 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
   std::stable_sort(face.visemes.begin(), face.visemes.end(),
                    [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
   if (out_visemes)
-    for (const auto& k : face.visemes)
-      if (k.viseme != face::Viseme::sil) out_visemes->push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
+    std::stable_sort(out_visemes->begin(), out_visemes->end(), [](const VisemeEvent& a, const VisemeEvent& b) { return a.time_s < b.time_s; });
   if (idle) {
     std::vector<double> gaze_shifts;
     for (const Program& p : run.programs)

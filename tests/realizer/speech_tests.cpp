@@ -1,0 +1,133 @@
+// The voice in a realized run: lip sync from Flite's phones, the mouth leading the sound by no
+// more than the broadcast thresholds, the mixed audio aligned with clock 0, two characters with
+// two voices.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "audio/mixer.h"
+#include "speech/voices.h"
+#include "tests/realizer/harness.h"
+
+using namespace anima;
+using namespace anima::test;
+
+namespace {
+
+struct Spoken {
+  std::shared_ptr<speech::FliteSpeechTiming> tts;
+  std::vector<scheduler::BlockPlan> plans;
+  realizer::Realized realized;
+};
+
+Spoken speak(const std::vector<std::pair<std::string, double>>& docs, const std::vector<std::string>& characters = {}) {
+  Spoken s;
+  s.tts = std::make_shared<speech::FliteSpeechTiming>();
+  for (const auto& a : speech::assignVoices(characters, {})) s.tts->setVoice(a.character, a.voice);
+  realizer::SessionOptions o;
+  o.speech = s.tts;
+  for (const auto& c : characters) o.scene.targets[c] = {0, 1.6, 1};
+  realizer::Session session(o);
+  for (const auto& [doc, at] : docs) session.submit(doc, "t.bml", ".", at);
+  s.plans = session.finish().plans;
+  realizer::RealizeOptions ro;
+  ro.tts = s.tts.get();
+  ro.idle = false;
+  markup::Diagnostics d;
+  s.realized = realizer::realize(s.plans, character::defaultCharacter(), ro, d);
+  return s;
+}
+
+audio::AudioBuffer mix(const realizer::Realized& r) {
+  std::vector<audio::MixInput> in;
+  for (const auto& c : r.audio) in.push_back({c.audio->samples, c.audio->sample_rate_hz, c.start_s, 1.0f});
+  audio::MixOptions o;
+  o.sample_rate_hz = 16000;
+  o.use_openal = false;
+  o.min_duration_s = r.duration_s;
+  return audio::mixSoftware(in, o);
+}
+
+// Start of sound: the first 10 ms window whose RMS reaches 10 % of the loudest window's, after t0_s.
+double onset(const audio::AudioBuffer& a, double t0_s = 0.0) {
+  const size_t win = static_cast<size_t>(a.sample_rate_hz / 100);
+  std::vector<double> rms;
+  for (size_t i = 0; i + win <= a.samples.size(); i += win) {
+    double e = 0;
+    for (size_t k = i; k < i + win; ++k) e += a.samples[k] * a.samples[k];
+    rms.push_back(std::sqrt(e / win));
+  }
+  const double loudest = *std::max_element(rms.begin(), rms.end());
+  for (size_t w = static_cast<size_t>(t0_s * 100); w < rms.size(); ++w)
+    if (rms[w] >= 0.1 * loudest) return static_cast<double>(w) / 100.0;
+  return -1;
+}
+
+bool openMouth(const std::string& v) { return v == "aa" || v == "E" || v == "ih" || v == "oh" || v == "ou"; }
+
+}  // namespace
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("visemesComeFromTheVoicesPhonesWithinAFrameOfEachPhone") {
+  const Spoken s = speak({{bml(R"(<speech id="s1"><text>Good morning, and welcome to the show.</text></speech>)"), 0.0}});
+  REQUIRE(s.realized.audio.size() == 1);
+  const auto& clip = s.realized.audio[0];
+  REQUIRE(!s.realized.visemes.empty());
+  for (const auto& v : s.realized.visemes) {
+    double nearest = 1e9;
+    for (const auto& ph : clip.audio->phones) nearest = std::min(nearest, std::abs(clip.start_s + ph.start_s - v.time_s));
+    CHECK(nearest <= 1.0 / 30 + 1e-9);
+  }
+}
+
+TEST_CASE("theMouthOpensWithinTheLipSyncWindowOfTheSoundsOnset") {
+  for (double at : {0.0, 0.8}) {
+    CAPTURE(at);
+    const Spoken s = speak({{bml(R"(<speech id="s1"><text>Welcome to my humble abode.</text></speech>)"), at}});
+    const audio::AudioBuffer a = mix(s.realized);
+    const double sound = onset(a);
+    REQUIRE(sound >= 0);
+    CHECK(sound >= at - 1e-9);  // heard from its start sync point: nothing before it
+    CHECK(sound <= at + 0.1);   // Flite's leading pause is trimmed
+    double mouth = -1;
+    for (const auto& v : s.realized.visemes)
+      if (openMouth(v.viseme)) { mouth = v.time_s; break; }
+    REQUIRE(mouth >= 0);
+    CHECK(mouth - sound <= 0.045);  // not later than 45 ms after the sound (ITU-R BT.1359)
+    CHECK(sound - mouth <= 0.125);  // not earlier than 125 ms before it
+  }
+}
+
+TEST_CASE("twoCharactersSpeakWithTwoVoicesMixedIntoOneTrack") {
+  const std::string alice = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"a1\" characterId=\"alice\">"
+                            "<speech id=\"s1\"><text>Hello Bob.</text></speech></bml>";
+  const std::string bob = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b1\" characterId=\"bob\">"
+                          "<speech id=\"s1\"><text>Hello Alice.</text></speech></bml>";
+  const Spoken s = speak({{alice, 0.0}, {bob, 2.0}}, {"alice", "bob"});
+  REQUIRE(s.realized.audio.size() == 2);
+  CHECK(s.realized.characters.size() == 2);
+  // Different voices: different samples for the same kind of sentence.
+  CHECK(s.tts->voiceFor(s.plans[0].ir(s.plans[0].behaviors[0])).name() != s.tts->voiceFor(s.plans[1].ir(s.plans[1].behaviors[0])).name());
+  const audio::AudioBuffer a = mix(s.realized);
+  const double first = onset(a), second = onset(a, 1.95);
+  CHECK(first < 0.1);
+  CHECK(second >= 1.99);
+  CHECK(second < 2.1);
+  // Each character's mouth moves while it speaks.
+  REQUIRE(s.realized.tracks.size() == 2);
+  CHECK(!s.realized.tracks[0].visemes.empty());
+  CHECK(s.realized.tracks[1].visemes.front().time_s >= 2.0 - 1e-9);
+}
+
+TEST_CASE("theTextModelGivesNoAudio") {
+  realizer::Session session;
+  session.submit(bml(R"(<speech id="s1"><text>Hello there.</text></speech>)"), "t.bml", ".", 0.0);
+  markup::Diagnostics d;
+  const auto r = realizer::realize(session.finish().plans, character::defaultCharacter(), {}, d);
+  CHECK(r.audio.empty());
+  CHECK(!r.visemes.empty());
+}
+
+}  // TEST_SUITE
