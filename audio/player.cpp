@@ -14,10 +14,36 @@
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
+#include <unistd.h>
+#include <cstdio>
+
 namespace anima::audio {
 
-LivePlayer::LivePlayer() {
+namespace {
+
+// OpenAL Soft probes its backends (ALSA among them), and libasound prints its own errors on
+// stderr when a machine has no sound card. The one line the caller prints says it better, so the
+// probe runs with stderr pointed at /dev/null.
+ALCdevice* openDefaultDeviceQuietly() {
+  std::fflush(stderr);
+  const int saved = dup(STDERR_FILENO);
+  const int null = open("/dev/null", O_WRONLY);
+  if (saved >= 0 && null >= 0) dup2(null, STDERR_FILENO);
   ALCdevice* device = alcOpenDevice(nullptr);
+  std::fflush(stderr);
+  if (saved >= 0) {
+    dup2(saved, STDERR_FILENO);
+    close(saved);
+  }
+  if (null >= 0) close(null);
+  return device;
+}
+
+}  // namespace
+
+LivePlayer::LivePlayer() {
+  ALCdevice* device = openDefaultDeviceQuietly();
   if (!device) {
     status_ = "no audio output device (OpenAL could not open the default device); live playback is off";
     return;

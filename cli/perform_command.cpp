@@ -2,10 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/run_session.h"
+#include "audio/mixer.h"
+#include "audio/player.h"
 #include "realizer/clock.h"
+#include "scheduler/composer.h"
 
 namespace anima::cli {
 namespace {
@@ -15,13 +19,37 @@ struct PerformOptions {
   bool realtime = false;  // wall clock instead of the virtual one
 };
 
+// On the wall clock, what the voice says is heard through the default output device.
+void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeechTiming& tts, audio::LivePlayer& player) {
+  if (auto warning = player.takeWarning()) {
+    std::cerr << "anima: " << *warning << "; the speech is not heard\n";
+    return;
+  }
+  std::vector<audio::MixInput> inputs;
+  for (const auto& plan : result.plans) {
+    if (!scheduler::started(plan)) continue;
+    for (const auto& b : plan.behaviors) {
+      const markup::Behavior& beh = plan.ir(b);
+      if (beh.type != markup::BehaviorType::Speech) continue;
+      const auto a = tts.audio(beh);
+      inputs.push_back({a->samples, a->sample_rate_hz, plan.start_s + plan.syncs[b.first_sync].time_s, 1.0f});
+    }
+  }
+  if (inputs.empty()) return;
+  const audio::MixResult mixed = audio::mixSpeeches(inputs, {});
+  player.play(mixed.audio, false);
+}
+
 int perform(const PerformOptions& options) {
-  auto session = runSession(options.run);
+  std::shared_ptr<const speech::FliteSpeechTiming> tts;
+  auto session = runSession(options.run, nullptr, &tts);
   if (!session) return 1;
   const realizer::SessionResult result = session->finish();
   printDiagnostics(result);
   std::cerr.flush();
   const std::vector<realizer::FeedbackEvent>& events = result.feedback;
+  std::optional<audio::LivePlayer> player;
+  if (options.realtime && tts) startSpeech(result, *tts, player.emplace());
   const realizer::WallClock clock;
   for (const auto& e : events) {
     if (options.realtime) clock.waitUntil(e.time_s);
