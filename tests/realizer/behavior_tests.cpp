@@ -12,29 +12,6 @@ using namespace anima;
 using namespace anima::test;
 using B = character::HumanBone;
 
-namespace {
-
-// Maxima of a series that rise above the preceding minimum and fall below them again by more
-// than threshold (hysteresis, so plateaus and noise do not count).
-int countPeaks(const std::vector<float>& v, float threshold) {
-  if (v.empty()) return 0;
-  int peaks = 0;
-  bool seeking_max = false;
-  float lo = v[0], hi = v[0];
-  for (float x : v) {
-    if (seeking_max) {
-      hi = std::max(hi, x);
-      if (x < hi - threshold) ++peaks, seeking_max = false, lo = x;
-    } else {
-      lo = std::min(lo, x);
-      if (x > lo + threshold) seeking_max = true, hi = x;
-    }
-  }
-  return peaks;
-}
-
-}  // namespace
-
 TEST_SUITE("realizer") {
 
 TEST_CASE("aBeatStrokesOnItsSyncPointHoldsStillAndLeavesTheOtherHandAlone") {

@@ -75,18 +75,7 @@ TEST_CASE("speechOpensTheMouthAboutOncePerSyllableAndClosesItAfterwards") {
   const Sampled s = realizeDefault(bml(R"(<speech id="s1"><text>Today we will talk about the weather and the sea.</text></speech>)"), o);
   const auto jaw = morph(s, "jawOpen");
   // Openings: maxima that rise 0.05 above the preceding minimum and fall 0.05 below them again.
-  int opens = 0;
-  bool seeking_max = false;
-  float lo = jaw[0], hi = jaw[0];
-  for (float w : jaw) {
-    if (seeking_max) {
-      hi = std::max(hi, w);
-      if (w < hi - 0.05f) ++opens, seeking_max = false, lo = w;
-    } else {
-      lo = std::min(lo, w);
-      if (w > lo + 0.05f) seeking_max = true, hi = w;
-    }
-  }
+  const int opens = countPeaks(jaw, 0.05f);
   float widest = 0;
   for (float w : jaw) widest = std::max(widest, w);
   CHECK(widest > 0.35f);

@@ -3,6 +3,7 @@
 // model-space position and rotation of every humanoid bone (FK of the animation's local
 // rotations over the rest pose), in the character frame.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -115,6 +116,25 @@ inline glm::vec3 rotvec(glm::quat q) {
   const float s = glm::length(v);
   if (s < 1e-9f) return glm::vec3(0.0f);
   return v * (2.0f * std::atan2(s, q.w) / s);
+}
+
+// Maxima of a series that rise above the preceding minimum and fall below them again by more
+// than threshold (hysteresis, so plateaus and noise do not count).
+inline int countPeaks(const std::vector<float>& v, float threshold) {
+  if (v.empty()) return 0;
+  int peaks = 0;
+  bool seeking_max = false;
+  float lo = v[0], hi = v[0];
+  for (float x : v) {
+    if (seeking_max) {
+      hi = std::max(hi, x);
+      if (x < hi - threshold) ++peaks, seeking_max = false, lo = x;
+    } else {
+      lo = std::min(lo, x);
+      if (x > lo + threshold) seeking_max = true, hi = x;
+    }
+  }
+  return peaks;
 }
 
 }  // namespace anima::test
