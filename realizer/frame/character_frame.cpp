@@ -7,7 +7,7 @@
 namespace anima::realizer {
 
 CharacterFrame::CharacterFrame(const character::Character& character, const GestureLexicon& lexicon, BodyOptions options)
-    : character_(character), rig_(character::buildRig(character)), body_(rig_, lexicon, options) {
+    : rig_(character::buildRig(character)), body_(rig_, lexicon, options) {
   uint32_t slot = 0;
   for (size_t m = 0; m < character.meshes.size(); ++m) {
     const auto& mesh = character.meshes[m];

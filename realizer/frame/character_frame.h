@@ -56,7 +56,6 @@ class CharacterFrame {
   std::vector<uint16_t> missingChannels() const;
 
  private:
-  const character::Character& character_;
   character::Rig rig_;
   BodyFrame body_;
   FacePlan face_plan_;
