@@ -5,6 +5,10 @@
 // whose per-character time the same run reports. Figures: docs/BENCHMARKS.md.
 #include <benchmark/benchmark.h>
 
+#include "audio/mixer.h"
+#include "audio/wav.h"
+#include "speech/flite_speech_timing.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -127,7 +131,8 @@ void BM_Frame(benchmark::State& state) {
 }
 BENCHMARK(BM_Frame)->Arg(1)->Arg(100)->Unit(benchmark::kMicrosecond);
 
-// `anima realize` without the file system: plans in, GLB bytes and timeline JSON out.
+// `anima realize` without the file system, voice included: the document's bytes in; Flite's
+// synthesis and timing, planning, realization, GLB bytes, timeline JSON and the mixed WAV out.
 void BM_Realize60s(benchmark::State& state) {
   const Compiled& c = compiled();
   if (!c.ok) {
@@ -135,24 +140,38 @@ void BM_Realize60s(benchmark::State& state) {
     return;
   }
   const character::Character& ch = character::defaultCharacter();
-  const std::vector<realizer::FeedbackEvent> feedback = c.session.feedback();
-  realizer::RealizeOptions options;
-  options.fps = kFps;
+  const std::string doc = document();
   double duration_s = 0.0;
   size_t bytes = 0;
   for (auto _ : state) {
+    auto tts = std::make_shared<speech::FliteSpeechTiming>();  // a new voice: nothing cached
+    realizer::SessionOptions so;
+    so.speech = tts;
+    realizer::Session session(so);
+    session.submit(doc, "bench.bml", ".", 0.0);
+    const realizer::SessionResult planned = session.finish();
+    realizer::RealizeOptions options;
+    options.fps = kFps;
+    options.tts = tts.get();
     markup::Diagnostics diagnostics;
-    const realizer::Realized r = realizer::realize(c.session.plans(), ch, options, diagnostics);
+    const realizer::Realized r = realizer::realize(planned.plans, ch, options, diagnostics);
     auto glb = character::writeGlb(ch, &r.animation);
-    if (!glb) {
-      state.SkipWithError("writeGlb failed");
+    if (!glb || r.audio.empty()) {
+      state.SkipWithError("writeGlb failed or nothing was said");
       return;
     }
-    const std::string timeline = realizer::timelineJson(r, ch, feedback);
+    const std::string timeline = realizer::timelineJson(r, ch, planned.feedback);
+    std::vector<audio::MixInput> inputs;
+    for (const auto& clip : r.audio) inputs.push_back({clip.audio->samples, clip.audio->sample_rate_hz, clip.start_s, 1.0f});
+    audio::MixOptions mo;
+    mo.sample_rate_hz = 22050;
+    mo.min_duration_s = r.duration_s;
+    const std::vector<unsigned char> wav = audio::encodeWav16(audio::mixSpeeches(inputs, mo).audio);
     duration_s = r.duration_s;
-    bytes = glb.value().size() + timeline.size();
+    bytes = glb.value().size() + timeline.size() + wav.size();
     benchmark::DoNotOptimize(glb.value().data());
     benchmark::DoNotOptimize(timeline.data());
+    benchmark::DoNotOptimize(wav.data());
   }
   state.counters["realized_s"] = duration_s;
   state.counters["output_MB"] = static_cast<double>(bytes) / 1e6;
