@@ -177,6 +177,17 @@ bool readParam(BmlContext& ctx, const ParamSpec& spec, pugi::xml_node el, const 
         else setParam(beh, spec.name, std::to_string(*v), static_cast<double>(*v));
         return true;
       }
+      // A fraction of a repetition, as SmartBody writes it (repeats="0.5": half a nod), is
+      // realized as that part of the last cycle, with a warning.
+      if (sameName(spec.name, "repetition")) {
+        if (std::optional<double> f = parseNumber(text); f && *f > 0.0 && *f <= 1000000.0) {
+          setParam(beh, spec.name, text, *f);
+          ctx.note("FRACTIONAL_REPETITION", ctx.src.posOfName(attr.name_data, el),
+                   "repetition=\"" + std::string(text) + "\" is not a whole number; the last repetition is realized in part",
+                   beh.id);
+          return true;
+        }
+      }
       ctx.error(BmlWarning::PARSING_FAILURE, ctx.src.posOfName(attr.name_data, el),
                 std::string(spec.name) + "=\"" + std::string(text) + "\" is not a valid integer; behaviour dropped", beh.id);
       return false;

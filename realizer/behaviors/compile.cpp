@@ -184,6 +184,8 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
           p.amount = static_cast<float>(std::clamp(beh.number("amount", 0.5), 0.0, 1.0));
           double rep = beh.number("repetition", 1.0);
           if (!(rep > 0.0)) rep = 1.0;
+          // The part of the last cycle that is realized: 0.5 of a nod is its way down.
+          p.last_cycle01 = static_cast<float>(rep - std::ceil(rep) + 1.0);
           p.strokes_s.push_back(p.t.stroke_s);
           for (int k = 1; k < 64; ++k) {
             const double at = times.at("stroke:" + std::to_string(k), std::nan(""));

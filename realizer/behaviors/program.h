@@ -51,6 +51,7 @@ struct Program {
   HeadMotion head = HeadMotion::Nod;
   float amount = 0.5f;        // 0..1
   std::vector<double> strokes_s;  // stroke, stroke:1, ... (realizer clock)
+  float last_cycle01 = 1.0f;      // a fractional repetition: how much of the last cycle is done
 
   // Gaze / pointing / locomotion / headDirectionShift: target in the character frame (metres)
   glm::vec3 target{0.0f, 1.6f, 2.0f};

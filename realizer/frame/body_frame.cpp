@@ -370,19 +370,24 @@ glm::vec3 BodyFrame::headMotion(double t) const {
     key(s.ready_s, before);
     key(s.stroke_start_s, before);
     const size_t reps = std::min<size_t>(p.strokes_s.size(), 20);
+    // Half or less of a last cycle: its first half only (a nod's way down, a shake's one side),
+    // held until the retraction.
+    const bool half_last = p.last_cycle01 <= 0.5f;
     for (size_t k = 0; k < reps; ++k) {
       const double sk = p.strokes_s[k];
       key(sk, a);
-      if (oscillate) {
+      const bool last = k + 1 == reps;
+      if (oscillate && !(last && half_last)) {
         const double next = k + 1 < reps ? p.strokes_s[k + 1] : s.stroke_end_s;
         key(0.5 * (sk + next), -a);
       } else if (!hold && k + 1 < reps) {
         key(0.5 * (sk + p.strokes_s[k + 1]), -0.1f * a);
       }
     }
-    const float after = hold ? a : oscillate ? 0.0f : 0.1f * a;
+    const bool stays = hold || half_last;
+    const float after = stays ? a : oscillate ? 0.0f : 0.1f * a;
     key(s.stroke_end_s, after);
-    key(s.relax_s, hold ? a : oscillate ? 0.0f : 0.05f * a);
+    key(s.relax_s, stays ? a : oscillate ? 0.0f : 0.05f * a);
     key(s.end_s, 0.0f);
     auto valueAt = [&](double time) {
       if (time <= kt[0]) return kv[0];

@@ -24,7 +24,8 @@ std::string_view iterationKey(int r) {
 int headRepetition(const markup::Behavior& b) {
   double r = b.number("repetition", 1.0);
   if (!std::isfinite(r) || r < 1.0) return 1;
-  return static_cast<int>(std::min(r, 1000.0));
+  // A fraction (SmartBody's repeats="2.5") plans the cycle it ends in.
+  return static_cast<int>(std::min(std::ceil(r), 1000.0));
 }
 
 // Where "stroke" is among a head's default points (only a head has iterations): found once.

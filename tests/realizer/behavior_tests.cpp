@@ -254,3 +254,29 @@ TEST_CASE("aPostureShiftStaysAndAGestureReturnsToItsArms") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("aFractionalRepetitionIsRealizedInPartWithAWarningNotDropped") {
+  realizer::RealizeOptions o;
+  o.idle = false;
+  realizer::Session session;
+  session.submit(bml(R"(<head id="h1" lexeme="NOD" repetition="0.5" amount="0.8" start="0.2"/>)"), "t.bml", ".", 0.0);
+  const auto result = session.finish();
+  REQUIRE(result.plans.size() == 1);
+  CHECK(result.plans[0].behaviors.size() == 1);
+  int fractional = 0;
+  for (const auto& i : result.issues) fractional += i.diagnostic.code == "FRACTIONAL_REPETITION" ? 1 : 0;
+  CHECK(fractional == 1);
+  CHECK_FALSE(result.hasErrors());
+  const Sampled half = realizeDefault(bml(R"(<head id="h1" lexeme="SHAKE" repetition="1.5" amount="0.8" start="0.3"/>)"), o);
+  std::vector<float> left, right;
+  for (size_t f = 0; f < half.frames(); ++f) {
+    const glm::vec3 fwd = half.rot(f, B::head) * glm::vec3(0, 0, 1);
+    left.push_back(fwd.x);
+    right.push_back(-fwd.x);
+  }
+  CHECK(countPeaks(left, 0.03f) + countPeaks(right, 0.03f) == 3);  // one and a half shakes
+}
+
+}  // TEST_SUITE
