@@ -205,6 +205,9 @@ const ParamSpec* findSpec(std::span<const ParamSpec> specs, std::string_view nam
 // Element name (and, in old dialects, its type=) -> behaviour type.
 std::optional<BehaviorType> elementType(BmlContext& ctx, pugi::xml_node el, std::string_view local) {
   std::optional<BehaviorType> type = behaviorTypeFromName(local);
+  // USC/ICT speech output (SmartBody's prerecorded speech): <lips viseme articulation start
+  // ready relax end/> is a viseme on the face.
+  if (!type && sameName(local, "lips")) return BehaviorType::Face;
   if (!ctx.legacy()) return type;
   std::string draft_type = toUpper(trimmed(el.attribute("type").value()));
   if (type == BehaviorType::Gesture && draft_type == "POINT") {
@@ -381,6 +384,7 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   if (attrs.sync_like > 0) beh.syncs.reserve(std::min<size_t>(attrs.sync_like, 8));
 
   bool ok = true;
+  const bool lips = sameName(local, "lips");
   // Draft type= (old dialects only: BML 1.0 has no type attribute on these elements).
   std::string draft_type = ctx.legacy() ? toUpper(trimmed(el.attribute("type").value())) : std::string();
   const AttributeEntry* audio_ref = nullptr;  // a speech's first ref=
@@ -391,6 +395,24 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
     const auto apos = [&] { return ctx.src.posOfName(name.data(), el); };
     // Prefixed names (custom attributes) are recognised after the names below, none of which
     // has a prefix, so that the common case scans no name for ':'.
+    if (lips && sameName(name, "viseme")) {
+      std::string scratch;
+      setParam(beh, "viseme", std::string(normalisedView(entry.value(), scratch)), std::nullopt);
+      continue;
+    }
+    if (lips && sameName(name, "articulation")) {
+      const std::optional<double> v = parseNumber(trimmed(entry.value()));
+      if (!v || *v < 0.0) {
+        ctx.error(BmlWarning::PARSING_FAILURE, apos(), "articulation=\"" + std::string(entry.value()) + "\" is not a number >= 0; behaviour dropped", beh.id);
+        ok = false;
+        continue;
+      }
+      setParam(beh, "amount", std::string(trimmed(entry.value())), std::min(*v, 1.0));
+      continue;
+    }
+    // A viseme's ready and relax are its start and end in this format: its shape is the face's
+    // (coarticulation), so only start and end are bound, leaving the phases free to be short.
+    if (lips && (sameName(name, "ready") || sameName(name, "relax"))) continue;
     if (std::string_view sync = syncAttributeName(name, ctx.legacy()); !sync.empty()) {
       const SourcePos spos = apos();
       if (sync.size() != name.size())  // a draft spelling, renamed (its '_' dropped)

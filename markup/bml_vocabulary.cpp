@@ -72,7 +72,7 @@ constexpr VocabularyEntry kBml[] = {
     {"bml", "element", "lexeme", "face lexeme", "Greta <face><lexeme lexeme amount>"},
     {"bml", "element", "torso", "unsupported", "BEHAVIOR_TYPE_NOT_SUPPORTED"},
     {"bml", "element", "body", "unsupported", "BEHAVIOR_TYPE_NOT_SUPPORTED"},
-    {"bml", "element", "lips", "unsupported", "BEHAVIOR_TYPE_NOT_SUPPORTED"},
+    {"bml", "element", "lips", "face", "USC/ICT speech output: viseme (SmartBody name), articulation (amount); ready = attackPeak"},
     {"bml", "attribute", "stroke_start", "strokeStart", "draft spelling"},
     {"bml", "attribute", "stroke_end", "strokeEnd", "draft spelling"},
     {"bml", "attribute", "attack_peak", "attackPeak", "draft spelling"},

@@ -26,7 +26,7 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
   std::vector<face::VisemeKey> keys;
   std::vector<face::TimedPhone> phones;
   for (const SpeechProgram& sp : run.speeches) {
-    if (sp.character != index) continue;
+    if (sp.character != index || sp.markup_visemes) continue;
     keys.clear();
     if (sp.audio) {
       // The voice's own phones, on the plan's clock.
@@ -57,6 +57,12 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
       cut.end_s = std::min(cut.end_s, sp.cut_s);
       face.visemes.push_back(cut);
     }
+  }
+  for (const auto& [who, key] : run.lips) {
+    if (who != index) continue;
+    face.visemes.push_back(key);
+    if (out_visemes && key.viseme != face::Viseme::sil)
+      out_visemes->push_back({key.start_s, std::string(face::visemeShortName(face::index(key.viseme)))});
   }
   std::stable_sort(face.visemes.begin(), face.visemes.end(),
                    [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });

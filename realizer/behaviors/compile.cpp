@@ -1,6 +1,8 @@
 #include "realizer/behaviors/compile.h"
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 #include <cmath>
 #include <string_view>
 
@@ -58,6 +60,22 @@ HeadMotion headMotion(std::string_view lexeme) {
   const std::string_view by_parts = headLexemeByParts(lexeme);
   if (!by_parts.empty() && by_parts != lexeme) return headMotion(by_parts);
   return HeadMotion::Nod;
+}
+
+// SmartBody's viseme names (its diphone set, as USC/ICT speech output writes them) -> Oculus.
+std::optional<face::Viseme> visemeOfSmartBodyName(std::string_view name) {
+  std::string n;
+  for (char c : name) n += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  struct Entry {
+    std::string_view name;
+    face::Viseme viseme;
+  };
+  static constexpr Entry kSpecial[] = {{"_", face::Viseme::sil}, {"sil", face::Viseme::sil}, {"bmp", face::Viseme::PP},
+                                       {"fv", face::Viseme::FF}, {"kg", face::Viseme::kk}, {"j", face::Viseme::CH},
+                                       {"h", face::Viseme::sil}, {"wide", face::Viseme::E}, {"open", face::Viseme::aa}};
+  for (const Entry& e : kSpecial)
+    if (e.name == n) return e.viseme;
+  return face::visemeOfPhone(n);
 }
 
 GazeInfluence influence(std::string_view s) {
@@ -121,6 +139,9 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
   for (const auto& plan : plans) {
     if (!scheduler::started(plan)) continue;
     const bool interrupted = plan.status == scheduler::BlockStatus::Interrupted;
+    bool block_lips = false;  // USC/ICT speech output: the block's <lips> are its speech's visemes
+    for (const auto& b : plan.behaviors)
+      if (plan.ir(b).type == BehaviorType::Face && plan.ir(b).param("viseme")) block_lips = true;
     for (const auto& b : plan.behaviors) {
       const markup::Behavior& beh = plan.ir(b);
       const Times times{plan, b};
@@ -259,6 +280,7 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
           sp.end_s = p.t.end_s;
           sp.cut_s = p.cut_s;
           sp.text = beh.text;
+          sp.markup_visemes = block_lips;
           // Word times: the voice's (or the text model's), mapped through the planned markers.
           std::vector<double> natural;
           if (options.tts) {
@@ -294,6 +316,20 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
           const auto amount = static_cast<float>(std::clamp(std::abs(beh.number("amount", 0.5)), 0.0, 1.0));
           const auto face_order = static_cast<uint16_t>(std::min(p.order, 65535));
           face::FaceProgram& fp = item.program;
+          if (const markup::Param* viseme = beh.param("viseme"); viseme && beh.type == BehaviorType::Face) {
+            const auto v = visemeOfSmartBodyName(viseme->text);
+            if (!v) {
+              warn(markup::BmlWarning::CANNOT_CREATE_BEHAVIOR, "no viseme \"" + viseme->text + "\"; " + beh.id + " dropped");
+              continue;
+            }
+            face::VisemeKey key;
+            key.start_s = p.t.start_s;
+            key.end_s = std::max(std::min(p.t.end_s, p.cut_s), p.t.start_s + 1e-3);
+            key.viseme = *v;
+            key.weight01 = std::clamp(static_cast<float>(beh.number("amount", 1.0)), 0.0f, 1.0f);
+            run.lips.emplace_back(p.character, key);
+            break;
+          }
           if (beh.type == BehaviorType::FaceFacs) {
             const int au = static_cast<int>(beh.number("au", 0));
             if (!face::isClaimedAu(au)) {

@@ -30,6 +30,7 @@ struct SpeechProgram {
   // realizer clock, piecewise linear through the planned markers: the plan may stretch speech.
   std::vector<std::pair<double, double>> anchors;
   std::shared_ptr<const speech::SpeechAudio> audio;  // null: the text model timed it (no audio)
+  bool markup_visemes = false;  // its block gives the visemes (<lips>): none are made from the speech
   double planned(double natural_s) const;
 };
 
@@ -45,6 +46,8 @@ struct CompiledRun {
   std::vector<Program> programs;        // every character's, plan order
   std::vector<SpeechProgram> speeches;
   std::vector<FaceItem> faces;
+  // Visemes the markup gives itself (USC/ICT <lips>): per character, on the realizer clock.
+  std::vector<std::pair<int, face::VisemeKey>> lips;
   double end_s = 0.0;                   // when everything has ended (retractions included)
   int realized = 0;                     // behaviours that became programs
 };

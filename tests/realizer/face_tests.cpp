@@ -145,3 +145,35 @@ TEST_CASE("emotionsFromFmlVhmlAndMpmlShowOnTheFace") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("usctIctSpeechOutputsLipsAreRealizedAsTheSpeechsVisemes") {
+  const std::string doc = R"(<bml>
+  <speech id="sp1"><text>Hello</text></speech>
+  <lips viseme="Eh" articulation="1.0" start="0.17" ready="0.17" relax="0.31" end="0.31" />
+  <lips viseme="L" articulation="1.0" start="0.31" ready="0.31" relax="0.4" end="0.4" />
+  <lips viseme="Ow" articulation="1.0" start="0.4" ready="0.4" relax="0.62" end="0.62" />
+  <lips viseme="BMP" articulation="1.0" start="0.62" ready="0.62" relax="0.7" end="0.7" />
+</bml>)";
+  realizer::RealizeOptions o;
+  o.idle = false;
+  const Sampled s = realizeDefault(doc, o);
+  int unsupported = 0;
+  for (const auto& d : s.diagnostics.items()) unsupported += d.code == "BEHAVIOR_TYPE_NOT_SUPPORTED" ? 1 : 0;
+  CHECK(unsupported == 0);
+  // Exactly the markup's visemes, at the markup's times (the speech's own are not added).
+  REQUIRE(s.realized.visemes.size() == 4);
+  const char* want[] = {"E", "nn", "oh", "PP"};
+  const double at[] = {0.17, 0.31, 0.4, 0.62};
+  for (size_t i = 0; i < 4; ++i) {
+    CHECK(s.realized.visemes[i].viseme == want[i]);
+    CHECK(s.realized.visemes[i].time_s == doctest::Approx(at[i]).epsilon(1e-6));
+  }
+  const auto pp = morph(s, "viseme_PP"), close = morph(s, "mouthClose");
+  const size_t f = s.frameAt(0.66);
+  CHECK(pp[f] > 0.6f);
+  CHECK(close[f] > 0.5f);
+}
+
+}  // TEST_SUITE
