@@ -523,7 +523,16 @@ bool readBehaviorElement(BmlContext& ctx, BlockState& state, pugi::xml_node el, 
   if (ok) {
     const char* missing = nullptr;
     if (hasLexeme(beh.type) && beh.lexeme.empty()) missing = "lexeme";
-    else if (needsTarget(beh.type) && emptyParam(beh, "target")) missing = "target";
+    else if (needsTarget(beh.type) && emptyParam(beh, "target")) {
+      // Greta writes gazes that only turn away (offsetAngle, offsetDirection, no target): they
+      // look along their offset from ahead, with a note.
+      const bool turns_away = (beh.type == BehaviorType::Gaze || beh.type == BehaviorType::GazeShift) &&
+                              beh.number("offsetAngle", 0.0) != 0.0;
+      if (turns_away)
+        ctx.note("GAZE_WITHOUT_TARGET", beh.pos, "<" + std::string(local) + "> has no target; it looks along its offset from ahead", beh.id);
+      else
+        missing = "target";
+    }
     else if (beh.type == BehaviorType::FaceFacs && !beh.param("au")) missing = "au";
     else if ((beh.type == BehaviorType::Posture || beh.type == BehaviorType::PostureShift) && !beh.param("stance"))
       missing = "<stance type>";

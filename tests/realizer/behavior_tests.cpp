@@ -280,3 +280,23 @@ TEST_CASE("aFractionalRepetitionIsRealizedInPartWithAWarningNotDropped") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("aGazeWithOnlyAnOffsetLooksAlongItInsteadOfBeingDropped") {
+  const Sampled s = realizeDefault(bml(R"(<gaze id="z1" offsetAngle="25" offsetDirection="RIGHT" start="0.3" ready="0.8" relax="2.0" end="2.4"/>)"));
+  REQUIRE(s.realized.realized == 1);
+  int notes = 0;
+  const size_t f = s.frameAt(1.5);
+  // The eyes look to the character's right (-x) by about the offset.
+  const glm::vec3 eye = s.rot(f, B::rightEye) * glm::vec3(0, 0, 1);
+  const float yaw = std::atan2(eye.x, eye.z) * 57.2957795f;
+  CHECK(yaw < -15.0f);
+  CHECK(yaw > -35.0f);
+  realizer::Session session;
+  session.submit(bml(R"(<gaze id="z1" offsetAngle="25" offsetDirection="RIGHT" start="0.3"/>)"), "t.bml", ".", 0.0);
+  for (const auto& i : session.finish().issues) notes += i.diagnostic.code == "GAZE_WITHOUT_TARGET" ? 1 : 0;
+  CHECK(notes == 1);
+}
+
+}  // TEST_SUITE
