@@ -125,7 +125,7 @@ TEST_CASE("pointingAimsTheIndexFingerAtTheTarget") {
   for (const char* target : {"bluebox", "redbox", "left", "right"}) {
     CAPTURE(target);
     const Sampled s = realizeDefault(bml(std::string("<pointing id=\"p1\" target=\"") + target + "\" start=\"0.3\"/>"));
-    const auto& scene = scheduler::defaultScene().targets.at(target);
+    const auto scene = scheduler::defaultScene().targets.at(target);
     const glm::vec3 t(static_cast<float>(scene[0]), static_cast<float>(scene[1]), static_cast<float>(scene[2]));
     const bool left = t.x > 0.2f;
     const B hand = left ? B::leftHand : B::rightHand, tip = left ? B::leftIndexDistal : B::rightIndexDistal;
