@@ -20,7 +20,8 @@ struct PerformOptions {
 };
 
 // On the wall clock, what the voice says is heard through the default output device.
-void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeechTiming& tts, audio::LivePlayer& player) {
+void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeechTiming& tts,
+                 const speech::PrerecordedSpeechTiming* recorded, audio::LivePlayer& player) {
   if (auto warning = player.takeWarning()) {
     std::cerr << "anima: " << *warning << "; the speech is not heard\n";
     return;
@@ -31,7 +32,8 @@ void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeec
     for (const auto& b : plan.behaviors) {
       const markup::Behavior& beh = plan.ir(b);
       if (beh.type != markup::BehaviorType::Speech) continue;
-      const auto a = tts.audio(beh);
+      const auto rec = recorded ? recorded->recording(beh) : nullptr;
+      const auto a = rec ? std::shared_ptr<const speech::SpeechAudio>(rec, &rec->audio) : tts.audio(beh);
       inputs.push_back({a->samples, a->sample_rate_hz, plan.start_s + plan.syncs[b.first_sync].time_s, 1.0f});
     }
   }
@@ -42,14 +44,15 @@ void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeec
 
 int perform(const PerformOptions& options) {
   std::shared_ptr<const speech::FliteSpeechTiming> tts;
-  auto session = runSession(options.run, nullptr, &tts);
+  std::shared_ptr<const speech::PrerecordedSpeechTiming> recorded;
+  auto session = runSession(options.run, nullptr, &tts, &recorded);
   if (!session) return 1;
   const realizer::SessionResult result = session->finish();
   printDiagnostics(result);
   std::cerr.flush();
   const std::vector<realizer::FeedbackEvent>& events = result.feedback;
   std::optional<audio::LivePlayer> player;
-  if (options.realtime && tts) startSpeech(result, *tts, player.emplace());
+  if (options.realtime && tts) startSpeech(result, *tts, recorded.get(), player.emplace());
   const realizer::WallClock clock;
   for (const auto& e : events) {
     if (options.realtime) clock.waitUntil(e.time_s);

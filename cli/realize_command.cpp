@@ -79,7 +79,8 @@ int realizeMain(const RealizeArgs& a) {
   }
 
   std::shared_ptr<const speech::FliteSpeechTiming> tts;
-  auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon), &tts);
+  std::shared_ptr<const speech::PrerecordedSpeechTiming> recorded;
+  auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon), &tts, &recorded);
   if (!run_session) return 1;
   const realizer::SessionResult session = run_session->finish();
   printDiagnostics(session);
@@ -91,6 +92,7 @@ int realizeMain(const RealizeArgs& a) {
   ropt.lexicon = &lexicon;
   ropt.scene = &*scene;
   ropt.tts = tts.get();
+  ropt.recorded = recorded.get();
   const bool tty = isatty(STDERR_FILENO) != 0;
   markup::Diagnostics realize_diagnostics;
   if (tty) {

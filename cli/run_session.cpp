@@ -11,7 +11,8 @@
 namespace anima::cli {
 
 std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_ptr<const realizer::LexemeResolver> lexemes,
-                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts) {
+                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts,
+                                            std::shared_ptr<const speech::PrerecordedSpeechTiming>* out_recorded) {
   auto scene = loadScene(args.scene_path);
   if (!scene) return std::nullopt;
   std::vector<Submission> files = args.files;
@@ -49,6 +50,11 @@ std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_
     options.speech = tts;
     if (out_tts) *out_tts = tts;
   }
+  std::shared_ptr<const scheduler::SpeechTiming> voice = options.speech;
+  if (!voice) voice = std::make_shared<scheduler::TextSpeechModel>();
+  auto recorded = std::make_shared<speech::PrerecordedSpeechTiming>(voice);
+  options.speech = recorded;
+  if (out_recorded) *out_recorded = recorded;
   std::optional<realizer::Session> session(std::in_place, std::move(options));
   for (size_t i = 0; i < files.size(); ++i) {
     const Submission& f = files[i];

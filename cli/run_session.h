@@ -7,6 +7,7 @@
 #include "cli/options.h"
 #include "realizer/session.h"
 #include "speech/flite_speech_timing.h"
+#include "speech/prerecorded_timing.h"
 
 namespace anima::cli {
 
@@ -16,9 +17,12 @@ namespace anima::cli {
 // With --tts flite (the default) speech is timed by Flite, each character with its own voice
 // (--voice, else distinct voices in order of appearance); *out_tts, when given, receives that
 // voice so the realizer can play and lip-sync what it said (null with --tts text).
+// A speech whose ref= names an existing WAV is timed (and, by realize, played) from that file;
+// *out_recorded, when given, receives that timing.
 std::optional<realizer::Session> runSession(const RunOptions& options,
                                             std::shared_ptr<const realizer::LexemeResolver> lexemes = nullptr,
-                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts = nullptr);
+                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts = nullptr,
+                                            std::shared_ptr<const speech::PrerecordedSpeechTiming>* out_recorded = nullptr);
 
 // Every issue of the run on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.
 void printDiagnostics(const realizer::SessionResult& result);

@@ -267,7 +267,8 @@ void checkAudio(BmlContext& ctx, pugi::xml_node el, const AttributeEntry* ref, B
   std::error_code ec;
   std::filesystem::path path(beh.audio_ref);
   if (path.is_relative() && !ctx.options.base_dir.empty()) path = std::filesystem::path(ctx.options.base_dir) / path;
-  if (!std::filesystem::exists(path, ec))
+  if (std::filesystem::is_regular_file(path, ec)) beh.audio_path = path.string();
+  else
     ctx.note("AUDIO_NOT_FOUND", ctx.src.posOfName(ref->name_data, el),
              "audio file \"" + beh.audio_ref + "\" not found; the speech is synthesised from its text", beh.id);
 }

@@ -95,6 +95,7 @@ struct Behavior {
   std::string text;       // whitespace-normalised
   std::vector<SpeechMarker> markers;
   std::string audio_ref;  // pre-1.0 `ref="x.wav"`
+  std::string audio_path; // audio_ref resolved against the document's folder, when that file exists
   std::vector<ProsodySpan> prosody;  // VHML SML spans over the words of `text`
 
   const Param* param(std::string_view name) const {

@@ -28,7 +28,16 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
   for (const SpeechProgram& sp : run.speeches) {
     if (sp.character != index || sp.markup_visemes) continue;
     keys.clear();
-    if (sp.audio) {
+    if (!sp.given_visemes.empty()) {
+      // A recording's visemes, on the plan's clock.
+      for (face::VisemeKey k : sp.given_visemes) {
+        k.start_s = sp.planned(k.start_s);
+        k.end_s = sp.planned(k.end_s);
+        keys.push_back(k);
+        if (out_visemes && k.viseme != face::Viseme::sil && k.start_s < sp.cut_s)
+          out_visemes->push_back({k.start_s, std::string(face::visemeShortName(face::index(k.viseme)))});
+      }
+    } else if (sp.audio) {
       // The voice's own phones, on the plan's clock.
       phones.clear();
       for (const auto& ph : sp.audio->phones) phones.push_back({sp.planned(ph.start_s), sp.planned(ph.end_s), ph.name});
@@ -91,6 +100,7 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
   copt.scene = options.scene;
   copt.lexicon = &lexicon;
   copt.tts = options.tts;
+  copt.recorded = options.recorded;
   CompiledRun run = compileRun(plans, copt, diagnostics);
   for (const SpeechProgram& sp : run.speeches)
     if (sp.audio) out.audio.push_back({sp.audio, sp.start_s, sp.cut_s, sp.character});

@@ -283,7 +283,18 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
           sp.markup_visemes = block_lips;
           // Word times: the voice's (or the text model's), mapped through the planned markers.
           std::vector<double> natural;
-          if (options.tts) {
+          if (auto rec = options.recorded ? options.recorded->recording(beh) : nullptr) {
+            // A recording plays as it is; its visemes come from its timing file (or Flite's phones
+            // stretched to its length, which is said once).
+            sp.audio = std::shared_ptr<const speech::SpeechAudio>(rec, &rec->audio);
+            sp.given_visemes = rec->visemes;
+            natural = rec->audio.word_starts_s;
+            natural.push_back(rec->audio.duration_s);
+            if (rec->timing_warning)
+              diagnostics.report(markup::Severity::Warning, markup::BmlWarning::None, "AUDIO_TIMING_GUESSED", plan.file, beh.pos,
+                                 "no timing file beside \"" + beh.audio_ref + "\"; visemes from the text's phones stretched to the recording",
+                                 feedback_id);
+          } else if (options.tts) {
             sp.audio = options.tts->audio(beh);
             natural = sp.audio->word_starts_s;
             natural.push_back(sp.audio->duration_s);

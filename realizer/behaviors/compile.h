@@ -14,6 +14,7 @@
 #include "scheduler/composer.h"
 #include "scheduler/plan.h"
 #include "speech/flite_speech_timing.h"
+#include "speech/prerecorded_timing.h"
 #include "scheduler/scene.h"
 
 namespace anima::realizer {
@@ -31,6 +32,7 @@ struct SpeechProgram {
   std::vector<std::pair<double, double>> anchors;
   std::shared_ptr<const speech::SpeechAudio> audio;  // null: the text model timed it (no audio)
   bool markup_visemes = false;  // its block gives the visemes (<lips>): none are made from the speech
+  std::vector<face::VisemeKey> given_visemes;  // a recording's own (seconds after its start): used as they are
   double planned(double natural_s) const;
 };
 
@@ -57,6 +59,7 @@ struct CompileOptions {
   const GestureLexicon* lexicon = nullptr;  // nullptr = the built-in one
   // The voice that timed the speech (the session's SpeechTiming); nullptr = the text model.
   const speech::FliteSpeechTiming* tts = nullptr;
+  const speech::PrerecordedSpeechTiming* recorded = nullptr;  // `<speech ref>` files
 };
 
 // Warnings (a lexeme read as another, a fractional repetition) go to `diagnostics`, each with a

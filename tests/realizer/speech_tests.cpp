@@ -6,7 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <filesystem>
+#include <fstream>
+
 #include "audio/mixer.h"
+#include "audio/wav.h"
+#include "speech/prerecorded_timing.h"
 #include "speech/voices.h"
 #include "tests/realizer/harness.h"
 
@@ -128,6 +133,67 @@ TEST_CASE("theTextModelGivesNoAudio") {
   const auto r = realizer::realize(session.finish().plans, character::defaultCharacter(), {}, d);
   CHECK(r.audio.empty());
   CHECK(!r.visemes.empty());
+}
+
+}  // TEST_SUITE
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("aRecordedSpeechPlaysItsFileWithTheVisemesOfItsTimingFileOrWarnsAndStretches") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "anima_recorded_speech";
+  fs::create_directories(dir);
+  // One second of a 220 Hz tone at 16 kHz, with Amazon Polly speech marks beside it.
+  audio::AudioBuffer tone;
+  tone.sample_rate_hz = 16000;
+  for (int i = 0; i < 16000; ++i) tone.samples.push_back(0.3f * static_cast<float>(std::sin(2 * 3.14159265 * 220 * i / 16000.0)));
+  REQUIRE_FALSE(audio::writeWav(dir / "line.wav", tone));
+  REQUIRE_FALSE(audio::writeWav(dir / "bare.wav", tone));
+  {
+    std::ofstream marks(dir / "line.marks");
+    marks << R"({"time":0,"type":"word","start":0,"end":5,"value":"Hello"})" << '\n'
+          << R"({"time":100,"type":"viseme","value":"k"})" << '\n'
+          << R"({"time":300,"type":"viseme","value":"e"})" << '\n'
+          << R"({"time":550,"type":"viseme","value":"p"})" << '\n'
+          << R"({"time":800,"type":"viseme","value":"sil"})" << '\n';
+  }
+  auto run = [&](const std::string& file, markup::Diagnostics& d) {
+    auto tts = std::make_shared<speech::FliteSpeechTiming>();
+    auto recorded = std::make_shared<speech::PrerecordedSpeechTiming>(tts);
+    realizer::SessionOptions o;
+    o.speech = recorded;
+    realizer::Session session(o);
+    session.submit(bml("<speech id=\"s1\" ref=\"" + file + "\"><text>Hello</text></speech>"), (dir / "t.bml").string(), dir.string(), 0.5);
+    const auto result = session.finish();
+    for (const auto& i : result.issues) d.add(i.diagnostic);
+    realizer::RealizeOptions ro;
+    ro.tts = tts.get();
+    ro.recorded = recorded.get();
+    ro.idle = false;
+    return realizer::realize(result.plans, character::defaultCharacter(), ro, d);
+  };
+  markup::Diagnostics d1;
+  const auto r = run("line.wav", d1);
+  REQUIRE(r.audio.size() == 1);
+  CHECK(r.audio[0].audio->samples.size() == 16000);   // the file itself, not a synthesis
+  CHECK(r.audio[0].start_s == doctest::Approx(0.5));
+  REQUIRE(r.visemes.size() == 3);
+  const char* want[] = {"kk", "E", "PP"};
+  const double at[] = {0.6, 0.8, 1.05};
+  for (size_t i = 0; i < 3; ++i) {
+    CHECK(r.visemes[i].viseme == want[i]);
+    CHECK(r.visemes[i].time_s == doctest::Approx(at[i]).epsilon(1e-6));
+  }
+  for (const auto& x : d1.items()) CHECK(x.code != "AUDIO_TIMING_GUESSED");
+  markup::Diagnostics d2;
+  const auto bare = run("bare.wav", d2);
+  REQUIRE(bare.audio.size() == 1);
+  CHECK(!bare.visemes.empty());
+  CHECK(bare.visemes.back().time_s <= 1.5 + 1e-9);   // stretched over the recording
+  int guessed = 0;
+  for (const auto& x : d2.items()) guessed += x.code == "AUDIO_TIMING_GUESSED" ? 1 : 0;
+  CHECK(guessed == 1);
+  fs::remove_all(dir);
 }
 
 }  // TEST_SUITE
