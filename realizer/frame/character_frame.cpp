@@ -41,7 +41,7 @@ CharacterFrame::CharacterFrame(const character::Character& character, const Gest
   // eyes twice.
   for (size_t i = 0; i < face::kArkitCount; ++i) {
     const std::string_view n = face::arkitName(i);
-    if (n.rfind("eyeLook", 0) == 0) bound_[i] = true;
+    if (n.rfind("eyeLook", 0) == 0) bound_[i] = eye_look_[i] = true;
   }
 }
 
@@ -70,7 +70,7 @@ void CharacterFrame::frame(double t) {
   job.run();
   // The eye look shapes come from the eyes' rotation, which the body already did.
   for (size_t i = 0; i < face::kArkitCount; ++i)
-    if (face::arkitName(i).rfind("eyeLook", 0) == 0) face_.arkit[i] = 0.0f;
+    if (eye_look_[i]) face_.arkit[i] = 0.0f;
   for (size_t i = 0; i < face::kArkitCount; ++i) used_[i] = used_[i] || face_.arkit[i] > 0.05f;
   for (size_t i = 0; i < face::kVisemeCount; ++i) used_[face::kArkitCount + i] = used_[face::kArkitCount + i] || face_.viseme[i] > 0.05f;
 

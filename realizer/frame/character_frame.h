@@ -64,6 +64,7 @@ class CharacterFrame {
   std::vector<float> morphs_, rest_morphs_;
   std::array<bool, face::kArkitCount + face::kVisemeCount> bound_{};
   std::array<bool, face::kArkitCount + face::kVisemeCount> used_{};
+  std::array<bool, face::kArkitCount> eye_look_{};  // the eyeLook* shapes: the eye bones do them
   int jaw_bone_ = -1;  // jawOpen drives the jaw when no morph does
   size_t viseme_cursor_ = 0;
   face::FaceWeights face_;
