@@ -104,7 +104,7 @@ int realizeMain(const RealizeArgs& a) {
   realizer::Realized r = realizer::realize(session.plans, *ch, ropt, realize_diagnostics);
   for (auto& d : realize_diagnostics.items()) {
     if (!d.file.empty()) continue;
-    d.file = d.code == "CHARACTER_LACKS_CHANNEL" && !a.character_path.empty() ? a.character_path : a.run.files.front().path;
+    d.file = (d.code == "CHARACTER_LACKS_CHANNEL" || d.code == "CHARACTER_LACKS_BONE") && !a.character_path.empty() ? a.character_path : a.run.files.front().path;
     if (d.pos.line == 0) d.pos = {1, 1};
   }
   for (const auto& d : realize_diagnostics.items()) std::cerr << markup::formatDiagnostic(d) << '\n';

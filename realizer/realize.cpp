@@ -219,6 +219,39 @@ Realized realize(const std::vector<scheduler::BlockPlan>& plans, const character
     if (options.progress && (f % 64 == 0 || f + 1 == frames))
       options.progress(static_cast<double>(f + 1) / static_cast<double>(frames), options.progress_user);
   }
+  // Behaviours that need bones the character lacks move nothing there: said once per run.
+  {
+    using HB = character::HumanBone;
+    std::vector<HB> lacking;
+    auto need = [&](HB b) {
+      if (!rig.has(b) && std::find(lacking.begin(), lacking.end(), b) == lacking.end()) lacking.push_back(b);
+    };
+    for (const Program& p : run.programs) {
+      switch (p.kind) {
+        case ProgramKind::Gesture:
+        case ProgramKind::Pointing:
+          if (p.side >= 0) need(HB::rightUpperArm), need(HB::rightLowerArm);
+          if (p.side <= 0) need(HB::leftUpperArm), need(HB::leftLowerArm);
+          break;
+        case ProgramKind::Head:
+        case ProgramKind::HeadDirectionShift: need(HB::head); break;
+        case ProgramKind::Gaze:
+        case ProgramKind::GazeShift: need(HB::head); break;
+        case ProgramKind::Posture:
+        case ProgramKind::PostureShift:
+        case ProgramKind::Locomotion:
+          need(HB::hips), need(HB::leftUpperLeg), need(HB::rightUpperLeg);
+          break;
+        default: break;
+      }
+    }
+    if (!lacking.empty()) {
+      std::string names;
+      for (HB b : lacking) names += (names.empty() ? "" : ", ") + std::string(character::humanBoneName(b));
+      diagnostics.report(markup::Severity::Warning, markup::BmlWarning::None, "CHARACTER_LACKS_BONE", "", {},
+                         "the character lacks the humanoid bones " + names + "; what would move them is skipped");
+    }
+  }
   std::vector<uint16_t> missing;
   for (const auto& cf : cfs)
     for (uint16_t c : cf.missingChannels())

@@ -177,3 +177,24 @@ TEST_CASE("usctIctSpeechOutputsLipsAreRealizedAsTheSpeechsVisemes") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("realizer") {
+
+TEST_CASE("aCharacterWithoutTheBonesABehaviourNeedsGetsOneWarning") {
+  auto ch = character::loadCharacter(std::string(ANIMA_TEST_DATA) + "/fuzz/gltf/skinned_triangle_morph.glb");
+  REQUIRE(ch);
+  const Sampled s = realizeOn(ch.value(), bml(R"(<gesture id="g1" lexeme="BEAT" start="0.2"/><head id="h1" lexeme="NOD" start="0.5"/>)"));
+  int lacks = 0;
+  for (const auto& d : s.diagnostics.items())
+    if (d.code == "CHARACTER_LACKS_BONE") {
+      ++lacks;
+      CHECK(d.message.find("rightUpperArm") != std::string::npos);
+      CHECK(d.message.find("head") != std::string::npos);
+    }
+  CHECK(lacks == 1);
+  // The default character has them all: no such warning.
+  const Sampled full = realizeDefault(bml(R"(<gesture id="g1" lexeme="BEAT" start="0.2"/>)"));
+  for (const auto& d : full.diagnostics.items()) CHECK(d.code != "CHARACTER_LACKS_BONE");
+}
+
+}  // TEST_SUITE
