@@ -7,6 +7,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The module libraries also go into the shared libanima (the embedding API).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -119,9 +122,29 @@ target_link_libraries(anima_speech PRIVATE nlohmann_json::nlohmann_json)
 # The realizer plays and lip-syncs what the voice says.
 target_link_libraries(anima_realizer PUBLIC anima_speech)
 
+# The embedding API (include/anima/anima.h): a module the CLI links, and the installed shared
+# library anima::anima, which exports nothing but that header's symbols.
+anima_module(anima_api api)
+target_include_directories(anima_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+anima_link(anima_api PUBLIC anima_realizer)
+target_compile_definitions(anima_api PRIVATE ANIMA_VERSION="${PROJECT_VERSION}")
+
+add_library(anima_shared SHARED ${CMAKE_CURRENT_SOURCE_DIR}/api/realizer.cpp)
+add_library(anima::anima ALIAS anima_shared)
+set_target_properties(anima_shared PROPERTIES OUTPUT_NAME anima EXPORT_NAME anima
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(anima_shared PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(anima_shared PRIVATE ANIMA_VERSION="${PROJECT_VERSION}")
+target_link_libraries(anima_shared PRIVATE anima_realizer)
+# The modules' own symbols stay inside.
+target_link_options(anima_shared PRIVATE -Wl,--exclude-libs,ALL)
+anima_warnings(anima_shared)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})
-target_link_libraries(anima PRIVATE anima_realizer nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(anima PRIVATE anima_api anima_realizer nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(anima PRIVATE ANIMA_VERSION="${PROJECT_VERSION}")
 anima_warnings(anima)
 
@@ -139,6 +162,22 @@ if(ANIMA_BENCH)
   target_link_libraries(anima-bench-loop PRIVATE anima_scheduler anima_markup ${ANIMA_PUGIXML})
   anima_warnings(anima-bench-loop)
 endif()
+
+# `cmake --install`: the CLI, libanima, its header and a CMake package (find_package(anima)).
+include(CMakePackageConfigHelpers)
+install(TARGETS anima RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS anima_shared EXPORT animaTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/anima/anima.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/anima)
+install(EXPORT animaTargets NAMESPACE anima:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anima)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/animaConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/animaConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anima)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/animaConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/animaConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/animaConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anima)
 
 if(ANIMA_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 #include "cli/options.h"
 
+#include "realizer/scene_file.h"
 #include "speech/voices.h"
 
 #include <CLI/CLI.hpp>
@@ -8,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace anima::cli {
@@ -122,25 +122,15 @@ std::optional<std::string> readFile(const std::string& path) {
 }
 
 std::optional<scheduler::Scene> loadScene(const std::optional<std::string>& path) {
-  scheduler::Scene scene = scheduler::defaultScene();
-  if (!path) return scene;
+  if (!path) return scheduler::defaultScene();
   auto text = readFile(*path);
   if (!text) {
     std::cerr << *path << ":1:1: error: cannot read scene file [IO_ERROR]\n";
     return std::nullopt;
   }
-  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("targets") || !j["targets"].is_object()) {
-    std::cerr << *path << ":1:1: error: a scene is {\"targets\":{\"name\":[x,y,z],...}} [SCENE_INVALID]\n";
-    return std::nullopt;
-  }
-  for (const auto& [name, v] : j["targets"].items()) {
-    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number()) {
-      std::cerr << *path << ":1:1: error: target '" << name << "' must be [x,y,z] in metres [SCENE_INVALID]\n";
-      return std::nullopt;
-    }
-    scene.targets[name] = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
-  }
+  std::string error;
+  auto scene = realizer::readScene(*text, &error);
+  if (!scene) std::cerr << *path << ":1:1: error: " << error << " [SCENE_INVALID]\n";
   return scene;
 }
 

@@ -2,6 +2,7 @@
 // BML 1.0 feedback (namespace http://www.bml-initiative.org/bml/bml-1.0), one element a line:
 // blockProgress, syncPointProgress, warningFeedback, predictionFeedback. See DESIGN.md.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,7 +15,7 @@ struct FeedbackEvent {
   double time_s = 0.0;  // realizer clock: when the line is due
   int sequence = 0;     // submission order of the block/document it belongs to
   FeedbackKind kind = FeedbackKind::SyncPoint;
-  int order = 0;        // stable tie-breaker: generation order
+  int64_t order = 0;    // stable tie-breaker: generation order
   std::string line;     // the XML element, no newline
 };
 

@@ -39,6 +39,22 @@ Json behaviorJson(const scheduler::BlockPlan& plan, const scheduler::PlannedBeha
   return j;
 }
 
+Json blockJson(const scheduler::BlockPlan& plan) {
+  const markup::Block& b = *plan.block;
+  Json jb;
+  jb["id"] = b.id;
+  jb["character"] = b.character;
+  jb["composition"] = std::string(markup::compositionName(plan.composition));
+  jb["submitted"] = tidy(plan.submitted_s);
+  jb["start"] = tidy(plan.start_s);
+  jb["end"] = tidy(plan.end_s);
+  jb["status"] = std::string(scheduler::blockStatusName(plan.status));
+  Json behs = Json::array();
+  for (const auto& pb : plan.behaviors) behs.push_back(behaviorJson(plan, pb));
+  jb["behaviors"] = std::move(behs);
+  return jb;
+}
+
 }  // namespace
 
 std::string scheduleJson(const Session& session) {
@@ -47,19 +63,7 @@ std::string scheduleJson(const Session& session) {
   Json blocks = Json::array();
   for (const auto& plan : session.plans()) {
     if (plan.revoked) continue;
-    const markup::Block& b = *plan.block;
-    Json jb;
-    jb["id"] = b.id;
-    jb["character"] = b.character;
-    jb["composition"] = std::string(markup::compositionName(plan.composition));
-    jb["submitted"] = tidy(plan.submitted_s);
-    jb["start"] = tidy(plan.start_s);
-    jb["end"] = tidy(plan.end_s);
-    jb["status"] = std::string(scheduler::blockStatusName(plan.status));
-    Json behs = Json::array();
-    for (const auto& pb : plan.behaviors) behs.push_back(behaviorJson(plan, pb));
-    jb["behaviors"] = std::move(behs);
-    blocks.push_back(std::move(jb));
+    blocks.push_back(blockJson(plan));
   }
   root["blocks"] = std::move(blocks);
   Json diags = Json::array();
@@ -79,5 +83,7 @@ std::string scheduleJson(const Session& session) {
   root["diagnostics"] = std::move(diags);
   return root.dump(2) + "\n";
 }
+
+std::string blockPlanJson(const scheduler::BlockPlan& plan) { return blockJson(plan).dump(); }
 
 }  // namespace anima::realizer

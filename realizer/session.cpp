@@ -32,6 +32,7 @@ const std::vector<scheduler::BlockPlan>& Session::plans() const {
 }
 
 void Session::addIssue(Issue issue) const {
+  issue.serial = serials_++;
   // Grouped by document: after every issue of this or an earlier submission.
   auto at = std::upper_bound(issues_.begin(), issues_.end(), issue.sequence,
                              [](int seq, const Issue& i) { return seq < i.sequence; });
@@ -54,6 +55,20 @@ void Session::flush(double until_s, bool all) const {
     }
   }
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+  if (n > 0) ++revision_;
+}
+
+size_t Session::forget(double before_s, size_t limit, int issues_upto) {
+  const size_t n = composer_.forget(before_s, limit);
+  block_group_.erase(block_group_.begin(), block_group_.begin() + static_cast<std::ptrdiff_t>(n));
+  std::erase_if(issues_, [&](const Issue& i) { return i.serial <= issues_upto && i.time_s < before_s; });
+  if (n > 0) ++revision_;
+  return n;
+}
+
+void Session::issuesSince(int after, std::vector<const Issue*>& out) const {
+  for (const Issue& i : issues_)
+    if (i.serial > after) out.push_back(&i);
 }
 
 void Session::advanceTo(double now_s) { flush(now_s, false); }
@@ -73,11 +88,13 @@ bool SessionResult::hasErrors() const {
   return false;
 }
 
-void Session::submit(std::string_view bytes, const std::string& file, const std::string& base_dir,
-                     double submitted_s) {
+Session::Submission Session::submit(std::string_view bytes, const std::string& file, const std::string& base_dir,
+                                   double submitted_s) {
+  Submission submission;
   // Blocks of earlier documents due by now go first (stable: document order for equal times).
   flush(submitted_s, false);
   const int sequence = submissions_++;
+  submission.sequence = sequence;
   markup::ReadOptions ro;
   ro.file = file;
   ro.base_dir = base_dir;
@@ -100,12 +117,14 @@ void Session::submit(std::string_view bytes, const std::string& file, const std:
     const double delay = std::isfinite(block.submit_delay_s) ? std::max(0.0, block.submit_delay_s) : 0.0;
     const double at = submitted_s + delay;
     block.submitted_s = at;
+    submission.blocks.push_back(block.id);
     auto pos = std::upper_bound(pending_.begin(), pending_.end(), at,
                                 [](double t, const PendingBlock& p) { return t < p.time_s; });
     pending_.insert(pos, PendingBlock{at, sequence, std::make_shared<const markup::Block>(std::move(block)), file});
   }
   flush(submitted_s, false);
   if (groups_ == reader_group) ++groups_;
+  return submission;
 }
 
 void Session::submitUnreadable(const std::string& file, double submitted_s) {
@@ -116,48 +135,51 @@ void Session::submitUnreadable(const std::string& file, double submitted_s) {
   addIssue({submissions_++, submitted_s, diags.items().front(), groups_++});
 }
 
+void Session::planFeedback(size_t index, std::vector<FeedbackEvent>& out) const {
+  const scheduler::BlockPlan& p = composer_.plans()[index];
+  const markup::Block& b = *p.block;
+  const int seq = block_group_[index];
+  const auto base = static_cast<int64_t>(index) << 32;
+  auto push = [&](double t, int64_t key, FeedbackKind kind, std::string line) {
+    out.push_back({t, seq, kind, base + key, std::move(line)});
+  };
+  const std::string character = b.character.empty() ? std::string(kDefaultCharacterId) : b.character;
+  push(p.submitted_s, 0, FeedbackKind::Prediction, predictionLine(b.id, p.start_s, p.start_s + p.planned_end_s, character));
+  if (!scheduler::started(p)) return;
+  push(p.start_s, 1, FeedbackKind::BlockStart, blockProgressLine(b.id + ":start", p.start_s, character));
+  const bool interrupted = p.status == scheduler::BlockStatus::Interrupted;
+  for (const auto& pb : p.behaviors) {
+    const markup::Behavior& beh = p.ir(pb);
+    const std::string& who = beh.character.empty() ? character : beh.character;
+    // An interrupted behaviour that had started winds down: its remaining points are
+    // reported at the interruption. One that had not started reports nothing.
+    const double beh_start = p.start_s + p.syncs[pb.first_sync].time_s;
+    if (interrupted && beh_start > p.end_s + 1e-9) continue;
+    for (uint32_t k = 0; k < pb.sync_count; ++k) {
+      const scheduler::SyncTime& s = p.syncs[pb.first_sync + k];
+      double global = std::min(p.start_s + s.time_s, p.end_s);
+      push(global, 2 + pb.first_sync + k, FeedbackKind::SyncPoint,
+           syncPointLine(b.id + ":" + beh.id + ":" + std::string(s.key), global - p.start_s, global, who));
+    }
+  }
+  push(p.end_s, int64_t{1} << 31, FeedbackKind::BlockEnd, blockProgressLine(b.id + ":end", p.end_s, character));
+}
+
+void Session::issueFeedback(const Issue& issue, std::vector<FeedbackEvent>& out) {
+  const markup::Diagnostic& d = issue.diagnostic;
+  if (d.bml_type == markup::BmlWarning::None) return;
+  std::string id = d.feedback_id.empty() ? d.file : d.feedback_id;
+  std::string character = d.character.empty() ? std::string(kDefaultCharacterId) : d.character;
+  // After every plan's lines, in creation order.
+  out.push_back({issue.time_s, issue.group, FeedbackKind::Warning, (int64_t{1} << 62) + issue.serial,
+                 warningLine(id, markup::bmlWarningName(d.bml_type), d.message, character)});
+}
+
 std::vector<FeedbackEvent> Session::feedback() const {
   std::vector<FeedbackEvent> events;
   planQueued();
-  int order = 0;
-  auto push = [&](double t, int seq, FeedbackKind kind, std::string line) {
-    events.push_back({t, seq, kind, order++, std::move(line)});
-  };
-  const auto& plans = composer_.plans();
-  for (size_t i = 0; i < plans.size(); ++i) {
-    const scheduler::BlockPlan& p = plans[i];
-    const markup::Block& b = *p.block;
-    const int seq = block_group_[i];
-    const std::string character = b.character.empty() ? std::string(kDefaultCharacterId) : b.character;
-    push(p.submitted_s, seq, FeedbackKind::Prediction,
-         predictionLine(b.id, p.start_s, p.start_s + p.planned_end_s, character));
-    if (!scheduler::started(p)) continue;
-    push(p.start_s, seq, FeedbackKind::BlockStart, blockProgressLine(b.id + ":start", p.start_s, character));
-    const bool interrupted = p.status == scheduler::BlockStatus::Interrupted;
-    for (const auto& pb : p.behaviors) {
-      const markup::Behavior& beh = p.ir(pb);
-      const std::string& who = beh.character.empty() ? character : beh.character;
-      // An interrupted behaviour that had started winds down: its remaining points are
-      // reported at the interruption. One that had not started reports nothing.
-      const double beh_start = p.start_s + p.syncs[pb.first_sync].time_s;
-      if (interrupted && beh_start > p.end_s + 1e-9) continue;
-      for (uint32_t k = 0; k < pb.sync_count; ++k) {
-        const scheduler::SyncTime& s = p.syncs[pb.first_sync + k];
-        double global = std::min(p.start_s + s.time_s, p.end_s);
-        push(global, seq, FeedbackKind::SyncPoint,
-             syncPointLine(b.id + ":" + beh.id + ":" + std::string(s.key), global - p.start_s, global, who));
-      }
-    }
-    push(p.end_s, seq, FeedbackKind::BlockEnd, blockProgressLine(b.id + ":end", p.end_s, character));
-  }
-  for (const Issue& issue : issues_) {
-    const markup::Diagnostic& d = issue.diagnostic;
-    if (d.bml_type == markup::BmlWarning::None) continue;
-    std::string id = d.feedback_id.empty() ? d.file : d.feedback_id;
-    std::string character = d.character.empty() ? std::string(kDefaultCharacterId) : d.character;
-    push(issue.time_s, issue.group, FeedbackKind::Warning,
-         warningLine(id, markup::bmlWarningName(d.bml_type), d.message, character));
-  }
+  for (size_t i = 0; i < composer_.plans().size(); ++i) planFeedback(i, events);
+  for (const Issue& issue : issues_) issueFeedback(issue, events);
   sortFeedback(events);
   return events;
 }

@@ -46,7 +46,12 @@ class Session {
   // each at submitted_s + its submit_delay_s; blocks due by submitted_s are planned at once.
   // Documents must come in non-decreasing time order, and no earlier than a block already
   // planned (results already read end the run). Problems become diagnostics; nothing throws.
-  void submit(std::string_view bytes, const std::string& file, const std::string& base_dir, double submitted_s);
+  // Returns the submission's sequence number (Issue::sequence) and the ids of its blocks.
+  struct Submission {
+    int sequence = 0;
+    std::vector<std::string> blocks;
+  };
+  Submission submit(std::string_view bytes, const std::string& file, const std::string& base_dir, double submitted_s);
 
   // A document that could not be read: an error (and a PARSING_FAILURE warning for clients).
   void submitUnreadable(const std::string& file, double submitted_s);
@@ -58,13 +63,32 @@ class Session {
   SessionResult finish();
   // Blocks read but not yet submitted to the Composer.
   size_t pendingBlocks() const { return pending_.size(); }
+  // Live use (realizer/live.h) reads the run as far as the clock has planned it, without
+  // planning what is still queued: the plans so far, the issues so far, and a counter that
+  // changes whenever a block reaches the Composer (a REPLACE also changes earlier plans).
+  const std::vector<scheduler::BlockPlan>& plannedSoFar() const { return composer_.plans(); }
+  uint64_t revision() const { return revision_; }
+  // Forgets the oldest plans that ended before before_s (Composer::forget, at most `limit`)
+  // and the issues up to serial `issues_upto` created before before_s; returns how many plans
+  // went (plannedSoFar() indices move down by that much). A live run's memory stays flat.
+  size_t forget(double before_s, size_t limit, int issues_upto);
 
   struct Issue {
     int sequence = 0;          // the submission it came from
     double time_s = 0.0;       // when a BML client hears of it
     markup::Diagnostic diagnostic;
     int group = 0;             // delivery order among feedback due at the same time (see feedback())
+    int serial = 0;            // creation order, across the run
   };
+  // Issues created after the one with serial `after` (-1: all), without planning the queue.
+  void issuesSince(int after, std::vector<const Issue*>& out) const;
+  // The feedback lines of plans()[index] (its prediction, start, sync points and end, at the
+  // times the plan says now), in generation order; `order` numbers them so that every line of
+  // an earlier plan sorts before a later plan's and a line keeps its number when the plan
+  // changes (a REPLACE moves a running block's end and its remaining points earlier).
+  void planFeedback(size_t index, std::vector<FeedbackEvent>& out) const;
+  // The warningFeedback line of an issue that reaches BML clients (else nothing).
+  static void issueFeedback(const Issue& issue, std::vector<FeedbackEvent>& out);
   // The accessors show the whole run, as finish() would: each first plans the blocks still
   // queued (which is why the queue and what it feeds are mutable). Prefer finish(), which says
   // where the run ends; these stay for readers of a const Session (scheduleJson).
@@ -99,6 +123,8 @@ class Session {
   // planned at the document's time (or get one of their own).
   mutable std::vector<int> block_group_;
   mutable int groups_ = 0;
+  mutable int serials_ = 0;
+  mutable uint64_t revision_ = 0;
   int submissions_ = 0;
 };
 

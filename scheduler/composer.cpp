@@ -15,6 +15,19 @@ double Composer::plannedEnd() const {
   return end;
 }
 
+size_t Composer::forget(double before_s, size_t limit) {
+  pruneActive(before_s);
+  size_t n = 0;
+  const size_t first_active = active_.empty() ? plans_.size() : active_.front();
+  while (n < limit && n < first_active && n < plans_.size() && plans_[n].end_s < before_s) ++n;
+  if (n == 0) return 0;
+  for (size_t k = 0; k < n; ++k)
+    if (started(plans_[k])) ended_end_s_ = std::max(ended_end_s_, plans_[k].end_s);
+  plans_.erase(plans_.begin(), plans_.begin() + static_cast<std::ptrdiff_t>(n));
+  for (size_t& i : active_) i -= n;
+  return n;
+}
+
 void Composer::pruneActive(double now_s) {
   std::erase_if(active_, [&](size_t i) {
     const BlockPlan& p = plans_[i];

@@ -27,6 +27,10 @@ class Composer {
   const std::vector<BlockPlan>& plans() const { return plans_; }
   // The realizer-clock time at which everything planned so far has ended.
   double plannedEnd() const;
+  // A live run forgets its history: drops the oldest plans that ended before before_s and are
+  // no longer active, at most `limit` of them, in order (a prefix of plans()); returns how many.
+  // Later blocks can no longer refer to their sync points.
+  size_t forget(double before_s, size_t limit);
 
  private:
   void pruneActive(double now_s);

@@ -30,3 +30,11 @@ anima_test_suite(realizer anima_realizer)
 anima_test_suite(cli anima_realizer)
 anima_test_suite(audio anima_audio)
 anima_test_suite(speech anima_speech anima_audio)
+anima_test_suite(api anima_api)
+
+# examples/embed built against the installed tree (find_package(anima)). Not under the
+# sanitizers: the installed library would need their runtime in the example too.
+if(NOT ANIMA_SANITIZE)
+  add_test(NAME embed/installed_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()

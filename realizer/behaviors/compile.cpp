@@ -120,6 +120,7 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
   const GestureLexicon& lexicon = options.lexicon ? *options.lexicon : GestureLexicon::builtIn();
 
   // Characters in order of first appearance; unnamed behaviours belong to the first.
+  run.characters = options.characters;
   for (const auto& plan : plans) {
     if (!scheduler::started(plan)) continue;
     for (const auto& b : plan.behaviors) {
@@ -275,6 +276,7 @@ CompiledRun compileRun(const std::vector<scheduler::BlockPlan>& plans, const Com
         case BehaviorType::Speech: {
           p.kind = ProgramKind::Speech;
           SpeechProgram sp;
+          sp.id = p.id;
           sp.character = p.character;
           sp.start_s = p.t.start_s;
           sp.end_s = p.t.end_s;

@@ -22,6 +22,7 @@ namespace anima::realizer {
 // A speech to be lip-synced and heard: its words, the planned times of its words, and the
 // voice's audio when a voice spoke it.
 struct SpeechProgram {
+  std::string id;  // "block:behaviour"
   int character = 0;
   double start_s = 0.0, end_s = 0.0;  // realizer clock
   double cut_s = kNever;
@@ -60,6 +61,9 @@ struct CompileOptions {
   // The voice that timed the speech (the session's SpeechTiming); nullptr = the text model.
   const speech::FliteSpeechTiming* tts = nullptr;
   const speech::PrerecordedSpeechTiming* recorded = nullptr;  // `<speech ref>` files
+  // Characters known before these plans (a live session's), in order: they keep their indices
+  // and new ones follow in order of first appearance.
+  std::vector<std::string> characters;
 };
 
 // Warnings (a lexeme read as another, a fractional repetition) go to `diagnostics`, each with a

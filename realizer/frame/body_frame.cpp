@@ -40,6 +40,45 @@ BodyFrame::BodyFrame(const character::Rig& rig, const GestureLexicon& lexicon, B
 }
 
 void BodyFrame::setPrograms(std::vector<Program> programs) {
+  preparePrograms(std::move(programs));
+  arm_[0] = arm_[1] = ArmState{};
+  arm_[0].from = arm_[0].output = lexicon_.rest();
+  arm_[1].from = arm_[1].output = lexicon_.rest();
+  gaze_ = GazeState{};
+  eye_ = EyeState{};
+  head_shift_owner_ = -1;
+  head_rest_from_ = head_rest_ = glm::vec3(0.0f);
+  for (auto& t : tracked_) t = TrackedRotation{};
+  tracked_hips_ = TrackedVector{};
+}
+
+void BodyFrame::updatePrograms(std::vector<Program> programs) {
+  // A program is the same one when its id and start are: owners are found again by those.
+  struct Identity {
+    std::string id;
+    double start_s = 0.0;
+  };
+  auto identity = [&](int owner) {
+    return owner >= 0 ? Identity{programs_[static_cast<size_t>(owner)].id, programs_[static_cast<size_t>(owner)].t.start_s} : Identity{};
+  };
+  const Identity arms[2] = {identity(arm_[0].owner), identity(arm_[1].owner)};
+  const Identity gaze = identity(gaze_.owner), shift = identity(head_shift_owner_), aim = identity(eye_.aim_key);
+  preparePrograms(std::move(programs));
+  auto find = [&](int old_owner, const Identity& who) {
+    if (old_owner < 0) return old_owner;  // -1 none, -2/-3 the eyes' idle states
+    auto it = std::lower_bound(programs_.begin(), programs_.end(), who.start_s,
+                               [](const Program& p, double t) { return p.t.start_s < t; });
+    for (; it != programs_.end() && it->t.start_s == who.start_s; ++it)
+      if (it->id == who.id) return static_cast<int>(it - programs_.begin());
+    return -1;
+  };
+  for (int side = 0; side < 2; ++side) arm_[side].owner = find(arm_[side].owner, arms[side]);
+  gaze_.owner = find(gaze_.owner, gaze);
+  head_shift_owner_ = find(head_shift_owner_, shift);
+  eye_.aim_key = find(eye_.aim_key, aim);
+}
+
+void BodyFrame::preparePrograms(std::vector<Program> programs) {
   programs_ = std::move(programs);
   std::stable_sort(programs_.begin(), programs_.end(), [](const Program& a, const Program& b) {
     return a.t.start_s != b.t.start_s ? a.t.start_s < b.t.start_s : a.order < b.order;
@@ -76,15 +115,6 @@ void BodyFrame::setPrograms(std::vector<Program> programs) {
     at = p.target;
     heading = p.walk_heading_rad;
   }
-  arm_[0] = arm_[1] = ArmState{};
-  arm_[0].from = arm_[0].output = lexicon_.rest();
-  arm_[1].from = arm_[1].output = lexicon_.rest();
-  gaze_ = GazeState{};
-  eye_ = EyeState{};
-  head_shift_owner_ = -1;
-  head_rest_from_ = head_rest_ = glm::vec3(0.0f);
-  for (auto& t : tracked_) t = TrackedRotation{};
-  tracked_hips_ = TrackedVector{};
 }
 
 void BodyFrame::forward(const character::NormalizedPose& pose, HumanoidFk& out) const {

@@ -43,6 +43,9 @@ class BodyFrame {
 
   // Programs of this character, any order (sorted here). Resets the frame state.
   void setPrograms(std::vector<Program> programs);
+  // The same, live: the programs of a run that grew (new blocks, an interruption) replace the
+  // old ones and the frame goes on from where it is (each part keeps its owner and its motion).
+  void updatePrograms(std::vector<Program> programs);
 
   // Head positions of the other characters of the run, in this character's frame (for gaze and
   // pointing targets that name a character). Index = character index.
@@ -87,6 +90,7 @@ class BodyFrame {
     glm::vec2 idle_offset{0.0f};           // yaw, pitch of the idle saccade target (radians)
   };
 
+  void preparePrograms(std::vector<Program> programs);
   ArmPose armTarget(int side, double t, const ArmPose& rest, const HumanoidFk& base_fk);
   ArmPose programArm(const Program& p, int side, double t, const ArmPose& from, const ArmPose& rest,
                      const HumanoidFk& base_fk) const;

@@ -47,12 +47,21 @@ CharacterFrame::CharacterFrame(const character::Character& character, const Gest
 
 void CharacterFrame::setPlan(std::vector<Program> body, FacePlan face) {
   body_.setPrograms(std::move(body));
+  setFacePlan(std::move(face));
+  used_.fill(false);
+}
+
+void CharacterFrame::updatePlan(std::vector<Program> body, FacePlan face) {
+  body_.updatePrograms(std::move(body));
+  setFacePlan(std::move(face));
+}
+
+void CharacterFrame::setFacePlan(FacePlan face) {
   face_plan_ = std::move(face);
   std::stable_sort(face_plan_.programs.begin(), face_plan_.programs.end(), [](const face::FaceProgram& a, const face::FaceProgram& b) {
     return a.times.start_s != b.times.start_s ? a.times.start_s < b.times.start_s : a.order < b.order;
   });
   viseme_cursor_ = 0;
-  used_.fill(false);
 }
 
 void CharacterFrame::frame(double t) {

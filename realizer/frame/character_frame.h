@@ -39,6 +39,8 @@ class CharacterFrame {
   CharacterFrame(const character::Character& character, const GestureLexicon& lexicon, BodyOptions options);
 
   void setPlan(std::vector<Program> body, FacePlan face);
+  // Live: a grown plan replaces the old one; the frame goes on from where it is.
+  void updatePlan(std::vector<Program> body, FacePlan face);
   void setCharacterHeads(std::span<const glm::vec3> heads_m) { body_.setCharacterHeads(heads_m); }
 
   void frame(double t_s);
@@ -56,6 +58,7 @@ class CharacterFrame {
   std::vector<uint16_t> missingChannels() const;
 
  private:
+  void setFacePlan(FacePlan face);
   character::Rig rig_;
   BodyFrame body_;
   FacePlan face_plan_;
