@@ -154,7 +154,7 @@ if(ANIMA_BENCH)
   add_executable(anima-bench ${bench_sources} ${CMAKE_CURRENT_SOURCE_DIR}/bench/main/bench_main.cpp
                            ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/dom_walk.cpp)
   target_link_libraries(anima-bench PRIVATE anima_realizer ${ANIMA_PUGIXML} benchmark::benchmark)
-  target_link_libraries(anima-bench PRIVATE anima_speech)  # bench/speech_bench.cpp
+  target_link_libraries(anima-bench PRIVATE anima_speech anima_api)  # bench/speech_bench.cpp, bench/live_bench.cpp
   anima_warnings(anima-bench)
   # Instruction counts under callgrind (scripts/instruction_counts.sh).
   add_executable(anima-bench-loop ${CMAKE_CURRENT_SOURCE_DIR}/bench/loop/loop_main.cpp

@@ -9,7 +9,6 @@
 #include "bench/loop/dom_walk.h"
 #include "bench/typical_block.h"
 #include "markup/reader.h"
-#include "realizer/session.h"
 #include "scheduler/composer.h"
 
 namespace {
@@ -129,20 +128,6 @@ void BM_PugixmlParse_10MB(benchmark::State& s) { pugixmlParse(s, 10u << 20); }
 void BM_ParseSchedule_10MB(benchmark::State& s) { parseSchedule(s, 10u << 20); }
 void BM_ParseScheduleNoHistory_10MB(benchmark::State& s) { parseScheduleNoHistory(s, 10u << 20); }
 
-void BM_SubmitToFirstFeedback(benchmark::State& state) {
-  const std::string block = anima::bench::typicalBlock(1);
-  for (auto _ : state) {
-    anima::realizer::Session session;
-    session.submit(block, "bench.bml", ".", 0.0);
-    auto events = session.feedback();
-    for (const auto& e : events)
-      if (e.kind == anima::realizer::FeedbackKind::BlockStart) {
-        benchmark::DoNotOptimize(e.line.data());
-        break;
-      }
-  }
-}
-
 }  // namespace
 
 BENCHMARK(BM_PugixmlParse_1KB)->Name("BM_PugixmlParse/1KB");
@@ -152,4 +137,3 @@ BENCHMARK(BM_Read_1KB)->Name("BM_Read/1KB");
 BENCHMARK(BM_PugixmlParse_10MB)->Name("BM_PugixmlParse/10MB")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseSchedule_10MB)->Name("BM_ParseSchedule/10MB")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseScheduleNoHistory_10MB)->Name("BM_ParseScheduleNoHistory/10MB")->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SubmitToFirstFeedback)->Unit(benchmark::kMicrosecond);

@@ -47,7 +47,7 @@ LiveRealizer::LiveRealizer(LiveOptions options)
   if (options_.fps <= 0.0) options_.fps = 30.0;
   if (options_.characters.empty()) options_.characters.push_back(std::string(kDefaultCharacterId));
   for (const auto& id : options_.characters) addCharacter(id);
-  refresh();
+  recompile();
   stepFrame();  // frame 0: the rest pose
 }
 
@@ -71,8 +71,8 @@ void LiveRealizer::addCharacter(const std::string& id) {
   new_characters_.push_back(static_cast<int>(k));
 }
 
-void LiveRealizer::refresh() {
-  revision_ = session_.revision();
+void LiveRealizer::recompile() {
+  compiled_revision_ = session_.revision();
   const auto& plans = session_.plannedSoFar();
   // Compile what can still move a character.
   std::vector<scheduler::BlockPlan> keep = lasting_;
@@ -106,21 +106,40 @@ void LiveRealizer::refresh() {
     speeches_heard_.push_back(key);
     speeches_.push_back({sp.id, sp.character, sp.start_s, sp.audio});
   }
+}
+
+void LiveRealizer::refresh() {
+  revision_ = session_.revision();
+  const auto& plans = session_.plannedSoFar();
+  // A character a new block names comes on stage at once (compileRun orders them the same way).
+  for (size_t i = plans_seen_; i < plans.size(); ++i) {
+    if (!scheduler::started(plans[i])) continue;
+    for (const auto& b : plans[i].behaviors) {
+      const markup::Behavior& beh = plans[i].ir(b);
+      const std::string& id = beh.character.empty() ? plans[i].block->character : beh.character;
+      if (id.empty()) continue;
+      if (std::none_of(characters_.begin(), characters_.end(), [&](const Stage& c) { return c.id == id; })) addCharacter(id);
+    }
+  }
   // Feedback still to come, as the plans say now.
   for (size_t i = plans_seen_; i < plans.size(); ++i) {
     OpenPlan open;
     open.index = i;
     open.status = plans[i].status;
     open.end_s = plans[i].end_s;
+    open.revoked = plans[i].revoked;
     open_.push_back(std::move(open));
     changed_plans_.push_back(i);
   }
   std::vector<FeedbackEvent> lines;
   for (OpenPlan& open : open_) {
     const scheduler::BlockPlan& plan = plans[open.index];
-    if (open.index < plans_seen_ && (plan.status != open.status || plan.end_s != open.end_s)) {
+    const bool fresh = open.index >= plans_seen_;
+    if (!fresh) {
+      if (plan.status == open.status && plan.end_s == open.end_s && plan.revoked == open.revoked) continue;
       open.status = plan.status;
       open.end_s = plan.end_s;
+      open.revoked = plan.revoked;
       changed_plans_.push_back(open.index);
     }
     lines.clear();
@@ -217,7 +236,9 @@ void LiveRealizer::stepFrame() {
   const double t = static_cast<double>(next_frame_) / options_.fps;
   session_.advanceTo(t);
   if (next_frame_ % 32 == 0) forgetHistory();
-  if (session_.revision() != revision_ || t > blink_horizon_s_ - 60.0) refresh();
+  if (session_.revision() != revision_) refresh();
+  // The motion follows the plans from the next frame on: compiled once per frame at most.
+  if (compiled_revision_ != session_.revision() || t > blink_horizon_s_ - 60.0) recompile();
   const size_t n = characters_.size();
   for (size_t k = 0; k < n; ++k) {
     CharacterFrame& cf = *characters_[k].frame;

@@ -98,8 +98,10 @@ class LiveRealizer {
     bool ended = false;                  // its end line was delivered
     scheduler::BlockStatus status{};
     double end_s = 0.0;
+    bool revoked = false;
   };
-  void refresh();                       // the run grew: compile it again
+  void refresh();                       // the plans changed: the feedback still to come
+  void recompile();                     // ... and the programs the frames follow
   void addCharacter(const std::string& id);
   void deliver(double t_s);             // feedback due by t_s
   void stepFrame();
@@ -112,7 +114,8 @@ class LiveRealizer {
   std::vector<Stage> characters_;
   std::vector<OpenPlan> open_;
   size_t plans_seen_ = 0;
-  uint64_t revision_ = 0;
+  uint64_t revision_ = 0;           // of the plans the feedback follows
+  uint64_t compiled_revision_ = ~uint64_t{0};  // of the plans the frames follow
   int issue_serial_ = -1;
   std::vector<std::string> compile_warnings_;  // said once each
   std::vector<markup::Diagnostic> compile_issues_;  // new ones, not yet delivered
