@@ -142,6 +142,9 @@ target_link_libraries(anima_shared PRIVATE anima_realizer)
 target_link_options(anima_shared PRIVATE -Wl,--exclude-libs,ALL)
 anima_warnings(anima_shared)
 
+# The viewer page `anima serve` serves: index.html and its bundled script (viewer/CMakeLists.txt).
+add_subdirectory(viewer)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})
 target_link_libraries(anima PRIVATE anima_api anima_realizer nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -12,6 +12,7 @@ packages=(
   libpugixml-dev libglm-dev libtinygltf-dev libopenal-dev flite1-dev doctest-dev
   libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libxml2-utils
+  chromium
 )
 # Node.js and npm only when absent: a machine may already have them from elsewhere (NodeSource
 # ships npm inside its nodejs package, which conflicts with Debian's npm package).
@@ -28,7 +29,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-# Test tools from npm (the glTF validator and three.js as an independent oracle).
-if [ -f tests/js/package.json ] && [ ! -d tests/js/node_modules ]; then
-  (cd tests/js && npm ci --no-audit --no-fund --loglevel=error 2>/dev/null || npm install --no-audit --no-fund --loglevel=error)
-fi
+# Test tools from npm (the glTF validator, three.js as an independent oracle, playwright-core to
+# drive Debian's chromium, ws); the viewer's packages (three.js, three-vrm, esbuild), bundled into
+# `anima serve` at build time. Reinstalled when package.json is newer than what is installed.
+for dir in tests/js viewer; do
+  if [ -f "$dir/package.json" ] && { [ ! -d "$dir/node_modules" ] || [ "$dir/package.json" -nt "$dir/node_modules/.package-lock.json" ]; }; then
+    (cd "$dir" && { npm ci --no-audit --no-fund --loglevel=error 2>/dev/null || npm install --no-audit --no-fund --loglevel=error; })
+  fi
+done

@@ -38,3 +38,17 @@ if(NOT ANIMA_SANITIZE)
   add_test(NAME embed/installed_package
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
+
+anima_test_suite(viewer anima_viewer)
+
+# The viewer in Debian's headless chromium against `anima serve` (tests/js/viewer/viewer_test.mjs).
+# It skips (status 77) with a message when /usr/bin/chromium or the npm packages are missing.
+# Serial: software GL on a shared machine is slow enough without other tests beside it. Not in
+# sanitizer builds, which would time the browser rather than check the server.
+find_program(ANIMA_NODE node)
+if(ANIMA_NODE AND NOT ANIMA_SANITIZE)
+  add_test(NAME viewer/browser
+           COMMAND ${ANIMA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/js/viewer/viewer_test.mjs
+                   --anima $<TARGET_FILE:anima> --out ${PROJECT_BINARY_DIR}/viewer_test)
+  set_tests_properties(viewer/browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
+endif()
