@@ -44,8 +44,8 @@ const state = {
   snapshot: () => ({ png: stage.renderer.domElement.toDataURL('image/png'), time: state.drawnPoseTime }),
   missingNodes: () => stage.characters.filter(Boolean).flatMap((c) => c.binding.missing),
   send: (text) => send(text),
-  // Stops the timeline following the clock and shows from t_s on (as a drag would).
-  showTime: (t_s) => { timeline.setFollow(false); timeline.view_start_s = t_s; },
+  // Stops the timeline following the clock and shows t_s to until_s (as a drag and a zoom would).
+  showTime: (t_s, until_s) => timeline.show(t_s, until_s),
 };
 window.anima = state;
 

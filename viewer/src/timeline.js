@@ -82,6 +82,14 @@ export class Timeline {
     }
   }
 
+  // Shows the times from t0_s to t1_s (seconds) and stops following the clock.
+  show(t0_s, t1_s) {
+    this.setFollow(false);
+    this.view_start_s = t0_s;
+    const plot_w = this.canvas_.clientWidth - kGutter;
+    if (t1_s > t0_s && plot_w > 0) this.px_per_s = plot_w / (t1_s - t0_s);
+  }
+
   setFollow(on) {
     this.follow = on;
     this.onFollowChange?.(on);

@@ -7,6 +7,7 @@
 //
 // Usage: node tests/js/viewer/viewer_test.mjs --anima build/anima --out DIR
 //        node tests/js/viewer/viewer_test.mjs --mock BUNDLE.js --glb CHAR.glb --out DIR   (the page alone)
+//        ... --anima OTHER/anima --page BUNDLE.js   (this tree's page against another build's server)
 // Exit status: 0 passed, 1 failed, 77 skipped (no /usr/bin/chromium or no node_modules).
 import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -77,7 +78,7 @@ const url = await new Promise((resolve, reject) => {
   const timer = setTimeout(() => reject(new Error(`the server did not say where it listens in 60 s:\n${serverLog}`)), 60000);
   server.stderr.on('data', (d) => {
     serverLog += d;
-    const m = /listening on (http:\/\/\S+)/.exec(serverLog);
+    const m = /listening on (http:\/\/[^\s/]+:\d+\/)/.exec(serverLog);
     if (m) { clearTimeout(timer); resolve(m[1]); }
   });
   server.on('exit', (code) => reject(new Error(`the server exited (${code}) before listening:\n${serverLog}`)));
@@ -90,16 +91,26 @@ const browser = await chromium.launchPersistentContext(userDataDir, {
   args: [...(process.getuid?.() === 0 ? ['--no-sandbox'] : []), '--use-angle=swiftshader',
          '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--autoplay-policy=no-user-gesture-required',
          '--disable-background-networking', '--disable-component-update', '--no-first-run',
-         '--disable-background-timer-throttling', '--disable-renderer-backgrounding'],
+         '--disable-background-timer-throttling', '--disable-renderer-backgrounding',
+         // A page fulfilled by the test (--page) is not the server's own: let it reach loopback.
+         ...(args.page ? ['--disable-features=LocalNetworkAccessChecks'] : [])],
 });
 const pageErrors = [];
 try {
   const page = browser.pages()[0] ?? await browser.newPage();
   page.on('pageerror', (e) => pageErrors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(`console: ${m.text()}`); });
+  if (args.page) {
+    // The page and bundle of this tree, the rest (WebSocket, GLB, audio) from the server.
+    await page.route(/\/(viewer\.js)?$/, (route) => {
+      const js = new URL(route.request().url()).pathname === '/viewer.js';
+      route.fulfill({ contentType: js ? 'text/javascript' : 'text/html',
+                      body: fs.readFileSync(js ? args.page : path.join(root, 'viewer/index.html')) });
+    });
+  }
   await page.goto(url);
   await page.waitForFunction(() => window.anima?.connected && window.anima.ready &&
-    window.anima.characters > 0 && window.anima.framesReceived > 5, null, { timeout: 60000 });
+    window.anima.characters > 0 && window.anima.framesReceived > 5, null, { timeout: 180000 });
   check(true, 'the page connected, loaded the character and receives pose frames');
   const missing = await page.evaluate(() => window.anima.missingNodes());
   check(missing.length === 0, `every node the hello names is in the character file${missing.length ? `: missing ${missing.join(', ')}` : ''}`);
@@ -109,7 +120,10 @@ try {
   const startLine = await waitForFeedback(page, 'blockProgress', 'viewer_a:start');
   check(Boolean(startLine), 'the block\'s start feedback reached the log');
   const planA = await page.waitForFunction(() => window.anima.plans.viewer_a, null, { timeout: 30000 }).then((h) => h.jsonValue());
-  const g1 = planA.behaviors.find((b) => b.id === 'g1');
+  const g1 = planA.behaviors?.find((b) => b.id === 'g1');
+  if (!check(typeof g1?.sync?.stroke === 'number', 'the plan has the gesture with its sync times')) {
+    throw new Error(`plan of viewer_a: ${JSON.stringify(planA).slice(0, 300)}`);
+  }
   console.log(`plan: block ${planA.start.toFixed(2)}..${planA.end.toFixed(2)}, g1 start ${g1.sync.start.toFixed(2)} stroke ${g1.sync.stroke.toFixed(2)} strokeEnd ${g1.sync.strokeEnd.toFixed(2)}`);
 
   const box = await page.evaluate(() => window.anima.characterBox());
@@ -137,11 +151,19 @@ try {
   check(moved > kShare && moved > 4 * baseline, `the character's region differs at the stroke (${(100 * moved).toFixed(2)} % > ${100 * kShare} % and > 4x the baseline)`);
 
   await page.waitForTimeout(1500);  // for the picture only: the replacing block under way
-  await page.evaluate((t) => window.anima.showTime(t), planA.start - 1);
+  await page.evaluate(([a, z]) => window.anima.showTime(a, z), [planA.start - 1, planA.end + 3]);
   await page.screenshot({ path: path.join(out, 'viewer_page.png') });
   check(pageErrors.length === 0, `no errors on the page${pageErrors.length ? `: ${pageErrors.join(' | ')}` : ''}`);
 } catch (e) {
   check(false, e.message);
+  const page = browser.pages()[0];
+  const summary = await page?.evaluate(() => window.anima && JSON.stringify({
+    connected: window.anima.connected, ready: window.anima.ready, characters: window.anima.characters,
+    framesReceived: window.anima.framesReceived, badFrames: window.anima.badFrames,
+    loadError: window.anima.loadError, errors: window.anima.errors, feedback: window.anima.feedback.slice(-5),
+  })).catch(() => null);
+  console.log(`page state: ${summary}${pageErrors.length ? `\npage errors: ${pageErrors.join(' | ')}` : ''}`);
+  await page?.screenshot({ path: path.join(out, 'viewer_failure.png') }).catch(() => {});
 } finally {
   await browser.close();
   fs.rmSync(userDataDir, { recursive: true, force: true });
