@@ -215,7 +215,9 @@ tinygltf::Value vrmExtension(const Character& c) {
   tinygltf::Value::Array authors;
   authors.emplace_back(std::string("Anima"));
   meta["authors"] = tinygltf::Value(std::move(authors));
-  meta["licenseUrl"] = tinygltf::Value(std::string("https://creativecommons.org/publicdomain/zero/1.0/"));
+  // VRM 1.0 asks for its own licence document here; the actual licence (CC0) is the other one.
+  meta["licenseUrl"] = tinygltf::Value(std::string("https://vrm.dev/licenses/1.0/"));
+  meta["otherLicenseUrl"] = tinygltf::Value(std::string("https://creativecommons.org/publicdomain/zero/1.0/"));
   meta["avatarPermission"] = tinygltf::Value(std::string("everyone"));
   meta["commercialUsage"] = tinygltf::Value(std::string("corporation"));
   meta["allowRedistribution"] = tinygltf::Value(true);
