@@ -246,3 +246,22 @@ TEST_CASE("a long live run forgets what ended long ago, but not a posture that s
   // Still sitting: the hips are low long after the posture block was forgotten.
   CHECK(live.frame(0).pose().hips_offset_m.y < -0.2f);
 }
+
+TEST_CASE("a block that refers to a running block's sync point lands on it") {
+  auto r = make();
+  std::vector<anima::Feedback> lines;
+  r->onFeedback([&](const anima::Feedback& f) { lines.push_back(f); });
+  r->submit(kGreeting);
+  r->advanceTo(0.3);
+  const auto result = r->submit(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="late">
+    <gesture id="g9" lexeme="BEAT" mode="LEFT_HAND" stroke="b1:s1:w"/></bml>)");
+  CHECK(result.ok);
+  r->advanceTo(4.0);
+  double marker = -1.0, stroke = -1.0;
+  for (const auto& f : lines) {
+    if (f.xml.find("id=\"b1:s1:w\"") != std::string::npos) marker = f.time_s;
+    if (f.xml.find("id=\"late:g9:stroke\"") != std::string::npos) stroke = f.time_s;
+  }
+  REQUIRE(marker > 0.3);
+  CHECK(stroke == doctest::Approx(marker));
+}
