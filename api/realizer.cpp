@@ -59,8 +59,10 @@ struct Realizer::Impl {
     markup::Diagnostics scratch;
     const markup::Document doc = markup::readDocument(markup, ro, scratch);
     bool grew = false;
-    for (const auto& id : speech::charactersInOrder(doc))
+    for (const auto& id : speech::charactersInOrder(doc)) {
+      if (id.empty()) continue;  // an unnamed block is the first character's
       if (std::find(voiced.begin(), voiced.end(), id) == voiced.end()) voiced.push_back(id), grew = true;
+    }
     if (!grew) return;
     for (const auto& a : speech::assignVoices(voiced, voices)) tts->setVoice(a.character, a.voice);
   }
@@ -163,8 +165,8 @@ SubmitResult Realizer::submit(std::string_view markup, std::string_view name) {
 SubmitResult Realizer::submitAt(std::string_view markup, double time_s, std::string_view name) {
   Impl& m = *impl_;
   std::lock_guard lock(m.mutex);
-  // On the wall clock a submission comes now: the motion catches up first.
-  if (m.wall_clock) m.live->advanceTo(m.wallTime());
+  // On the wall clock a submission comes now; the motion catches up at the next frame.
+  if (m.wall_clock) time_s = std::max(time_s, m.wallTime());
   m.voiceCharactersOf(markup);
   const std::string file(name.empty() ? std::string_view("-") : name);
   std::string base = ".";

@@ -43,7 +43,23 @@ void submitToFirstFeedback(benchmark::State& state, const std::string& tts) {
 void BM_SubmitToFirstFeedback(benchmark::State& s) { submitToFirstFeedback(s, "text"); }
 void BM_SubmitToFirstFeedbackFlite(benchmark::State& s) { submitToFirstFeedback(s, "flite"); }
 
+// One frame of a busy stage: a new typical block every 3 frames, so about 30 run at once (each
+// lasts about 3 s), the motion re-compiled whenever one came.
+void BM_LiveFrame(benchmark::State& state) {
+  auto r = liveStage("text");
+  int n = 0, frame = 0;
+  for (auto _ : state) {
+    if (frame % 3 == 0) {
+      state.PauseTiming();
+      r->submit(anima::bench::typicalBlock(n++), "bench.bml");
+      state.ResumeTiming();
+    }
+    r->advanceTo(++frame / 30.0);
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_LiveFrame)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SubmitToFirstFeedback)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SubmitToFirstFeedbackFlite)->Unit(benchmark::kMicrosecond);

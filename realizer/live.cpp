@@ -4,13 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "face/blinks.h"
 #include "realizer/realize.h"
 
 namespace anima::realizer {
 namespace {
 
 constexpr double kSettle_s = 1.0;         // after a block's end its retractions come to rest
-constexpr double kBlinkHorizon_s = 600.0; // blinks are planned this far ahead
+constexpr double kBlinkWindow_s = 60.0;   // blinks are planned a window at a time, this one and the next
 constexpr double kMaxCatchUp_s = 1.0;     // a stalled clock computes at most this much motion
 constexpr double kForget_s = 10.0;        // plans ended this long ago leave the session
 constexpr size_t kKeepPlans = 64;         // ... once it holds more than this many
@@ -93,11 +94,28 @@ void LiveRealizer::recompile() {
     compile_issues_.push_back(d);
   }
   for (size_t k = characters_.size(); k < run.characters.size(); ++k) addCharacter(run.characters[k]);
-  blink_horizon_s_ = now_s_ + kBlinkHorizon_s;
+  // Blinks by windows of a minute, each seeded on its own, so a long run plans only what comes.
+  const double window = std::floor(now_s_ / kBlinkWindow_s);
+  blink_horizon_s_ = (window + 1.0) * kBlinkWindow_s;
   for (size_t k = 0; k < characters_.size(); ++k) {
     const int index = static_cast<int>(k);
-    characters_[k].frame->updatePlan(programsFor(run, index, characters_[k].position_m),
-                                     facePlanFor(run, index, blink_horizon_s_, options_.seed, options_.idle, nullptr));
+    std::vector<Program> programs = programsFor(run, index, characters_[k].position_m);
+    FacePlan face = facePlanFor(run, index, 0.0, options_.seed, false, nullptr, &visemes_);
+    if (options_.idle) {
+      std::vector<double> shifts, starts;
+      for (int w = 0; w < 2; ++w) {
+        const double from = (window + w) * kBlinkWindow_s;
+        shifts.clear();
+        for (const Program& p : programs)
+          if ((p.kind == ProgramKind::Gaze || p.kind == ProgramKind::GazeShift) && p.t.start_s >= from &&
+              p.t.start_s < from + kBlinkWindow_s)
+            shifts.push_back(p.t.start_s - from);
+        const auto seed = options_.seed + k * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(window + w) * 0xBF58476D1CE4E5B9ull;
+        face::planBlinks(kBlinkWindow_s, seed, shifts, starts);
+        for (double b : starts) face.blinks.push_back(from + b);
+      }
+    }
+    characters_[k].frame->updatePlan(std::move(programs), std::move(face));
   }
   for (const SpeechProgram& sp : run.speeches) {
     if (!sp.audio) continue;
@@ -206,7 +224,9 @@ LiveRealizer::Submitted LiveRealizer::submit(std::string_view bytes, const std::
     if (issue->diagnostic.severity == markup::Severity::Error) out.ok = false;
   }
   for (const auto& d : compile_issues_) out.diagnostics.push_back(d);
-  deliver(now_s_);
+  // What is due by the submission is said now (its start, when it starts at once); the frames
+  // catch up at the next advanceTo.
+  deliver(out.time_s);
   return out;
 }
 
@@ -229,6 +249,7 @@ void LiveRealizer::forgetHistory() {
   speeches_heard_.erase(std::remove_if(speeches_heard_.begin(), speeches_heard_.end(),
                                        [&](const auto& s) { return s.second < before_s - 60.0; }),
                         speeches_heard_.end());
+  if (visemes_.keys.size() > 1024) visemes_.keys.clear();  // made again for what still runs
   if (compile_warnings_.size() > 4096) compile_warnings_.erase(compile_warnings_.begin(), compile_warnings_.begin() + 2048);
 }
 
@@ -238,7 +259,7 @@ void LiveRealizer::stepFrame() {
   if (next_frame_ % 32 == 0) forgetHistory();
   if (session_.revision() != revision_) refresh();
   // The motion follows the plans from the next frame on: compiled once per frame at most.
-  if (compiled_revision_ != session_.revision() || t > blink_horizon_s_ - 60.0) recompile();
+  if (compiled_revision_ != session_.revision() || t >= blink_horizon_s_) recompile();
   const size_t n = characters_.size();
   for (size_t k = 0; k < n; ++k) {
     CharacterFrame& cf = *characters_[k].frame;

@@ -22,6 +22,7 @@
 #include "realizer/behaviors/gesture_lexicon.h"
 #include "realizer/feedback.h"
 #include "realizer/frame/character_frame.h"
+#include "realizer/realize.h"
 #include "realizer/session.h"
 #include "speech/flite_speech_timing.h"
 #include "speech/prerecorded_timing.h"
@@ -58,7 +59,8 @@ class LiveRealizer {
     std::vector<markup::Diagnostic> diagnostics;  // the reader's and the planning's so far
     bool ok = true;                              // no errors
   };
-  // Reads a document and submits it at max(time_s, now()); what is due then is delivered.
+  // Reads a document and submits it at max(time_s, now()); what is due by then is delivered
+  // (a submission ahead of the frames, on the wall clock, hears its start before they catch up).
   Submitted submit(std::string_view bytes, const std::string& file, const std::string& base_dir, double time_s);
   // Moves the clock to time_s: every frame on the way (at most one second of them: a stalled
   // caller skips the older ones) and the feedback due by then.
@@ -126,6 +128,7 @@ class LiveRealizer {
   long long next_frame_ = 0;
   std::vector<glm::vec3> heads_, seen_;
 
+  VisemeCache visemes_;
   std::vector<scheduler::BlockPlan> lasting_;  // forgotten plans whose behaviours still hold
   std::vector<FeedbackEvent> feedback_;
   std::vector<size_t> changed_plans_;

@@ -19,7 +19,7 @@ std::vector<Program> programsFor(const CompiledRun& run, int index, const glm::v
 }
 
 FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint64_t seed, bool idle,
-                     std::vector<VisemeEvent>* out_visemes) {
+                     std::vector<VisemeEvent>* out_visemes, VisemeCache* cache) {
   FacePlan face;
   for (const FaceItem& f : run.faces)
     if (f.character == index) face.programs.push_back(f.program);
@@ -28,6 +28,15 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
   for (const SpeechProgram& sp : run.speeches) {
     if (sp.character != index || sp.markup_visemes) continue;
     keys.clear();
+    std::string cache_key;
+    if (cache && !out_visemes) {
+      cache_key = sp.id + '@' + std::to_string(sp.start_s) + '/' + std::to_string(sp.end_s) + '/' + std::to_string(sp.cut_s);
+      if (auto it = cache->keys.find(cache_key); it != cache->keys.end()) {
+        face.visemes.insert(face.visemes.end(), it->second.begin(), it->second.end());
+        continue;
+      }
+    }
+    const size_t first = face.visemes.size();
     if (!sp.given_visemes.empty()) {
       // A recording's visemes, on the plan's clock.
       for (face::VisemeKey k : sp.given_visemes) {
@@ -66,6 +75,7 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
       cut.end_s = std::min(cut.end_s, sp.cut_s);
       face.visemes.push_back(cut);
     }
+    if (!cache_key.empty()) cache->keys.emplace(std::move(cache_key), std::vector<face::VisemeKey>(face.visemes.begin() + static_cast<std::ptrdiff_t>(first), face.visemes.end()));
   }
   for (const auto& [who, key] : run.lips) {
     if (who != index) continue;
@@ -73,8 +83,9 @@ FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint6
     if (out_visemes && key.viseme != face::Viseme::sil)
       out_visemes->push_back({key.start_s, std::string(face::visemeShortName(face::index(key.viseme)))});
   }
-  std::stable_sort(face.visemes.begin(), face.visemes.end(),
-                   [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; });
+  auto by_start = [](const face::VisemeKey& a, const face::VisemeKey& b) { return a.start_s < b.start_s; };
+  if (!std::is_sorted(face.visemes.begin(), face.visemes.end(), by_start))
+    std::stable_sort(face.visemes.begin(), face.visemes.end(), by_start);
   if (out_visemes)
     std::stable_sort(out_visemes->begin(), out_visemes->end(), [](const VisemeEvent& a, const VisemeEvent& b) { return a.time_s < b.time_s; });
   if (idle) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "character/animation.h"
@@ -81,8 +82,13 @@ struct Realized {
 std::vector<Program> programsFor(const CompiledRun& run, int index, const glm::vec3& position_m);
 // The face plan of character `index`: its face programs, the visemes of its speeches (also
 // appended to `out_visemes` when given) and, with idle, its blinks over duration_s.
+// A live run keeps each speech's visemes across compilations (`cache`, optional: keyed by the
+// speech and its planned times, so a speech planned again differently is made again).
+struct VisemeCache {
+  std::unordered_map<std::string, std::vector<face::VisemeKey>> keys;
+};
 FacePlan facePlanFor(const CompiledRun& run, int index, double duration_s, uint64_t seed, bool idle,
-                     std::vector<VisemeEvent>* out_visemes);
+                     std::vector<VisemeEvent>* out_visemes, VisemeCache* cache = nullptr);
 
 // Both, for a character at the scene's origin, ready for CharacterFrame::setPlan (a live session
 // or a benchmark builds one per character).
