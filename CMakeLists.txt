@@ -151,6 +151,22 @@ target_link_libraries(anima PRIVATE anima_api anima_realizer nlohmann_json::nloh
 target_compile_definitions(anima PRIVATE ANIMA_VERSION="${PROJECT_VERSION}")
 anima_warnings(anima)
 
+# `anima serve` (docs/SERVER.md) on the embedding API; Boost.Beast and Asio (headers only, Debian's
+# libboost-dev) stay inside this target. The viewer page is served when its target exists.
+find_package(Boost 1.74 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+anima_module(anima_server server)
+if(TARGET anima_api)
+  target_link_libraries(anima_server PUBLIC anima_api)
+else()
+  target_include_directories(anima_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
+target_link_libraries(anima_server PRIVATE anima_realizer anima_character Boost::headers Threads::Threads
+                                           nlohmann_json::nlohmann_json $<TARGET_NAME_IF_EXISTS:anima_viewer>)
+target_compile_definitions(anima_server PRIVATE $<$<TARGET_EXISTS:anima_viewer>:ANIMA_HAVE_VIEWER>
+                                                BOOST_ASIO_NO_DEPRECATED BOOST_BEAST_USE_STD_STRING_VIEW)
+target_link_libraries(anima PRIVATE anima_server)
+
 if(ANIMA_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)

@@ -18,5 +18,7 @@ void addRealizeCommand(CLI::App& app, int& exit_status);
 void addLexiconCommand(CLI::App& app, int& exit_status);
 // Forwards to anima::character::runCharacterCommand, which parses its own arguments.
 void addCharacterCommand(CLI::App& app, int& exit_status);
+// `anima serve` (cli/serve_command.cpp, server/): the live protocol of docs/SERVER.md.
+void addServeCommand(CLI::App& app, int& exit_status);
 
 }  // namespace anima::cli

@@ -18,6 +18,8 @@ constexpr const char* kUsage =
     "          [--no-idle] [--seed N] [--lexicon F]   an animated GLB of the character doing it\n"
     "  character CHAR.glb [--json]         what a character offers; --default -o F.glb writes ours\n"
     "  lexicon [--json]                    every behaviour, lexeme and default the realizer knows\n"
+    "  serve [--port P] [-c CHAR.glb] [--stdio] [--fps N] [--no-idle] [--character ID]...\n"
+    "                                      the live protocol on 127.0.0.1 (docs/SERVER.md)\n"
     "schedule, perform and realize also take --scene F.json and --event NAME=VALUE@T (repeatable).\n";
 
 // The top level keeps its one-screen summary; subcommands get CLI11's generated help.
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
   anima::cli::addRealizeCommand(app, exit_status);
   anima::cli::addCharacterCommand(app, exit_status);
   anima::cli::addLexiconCommand(app, exit_status);
+  anima::cli::addServeCommand(app, exit_status);
   app.add_subcommand("help", "")->group("")->callback([] { std::cout << kUsage; });
   try {
     app.parse(argc, argv);

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   clang lld libclang-rt-dev
   libpugixml-dev libglm-dev libtinygltf-dev libopenal-dev flite1-dev doctest-dev
-  libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libbenchmark-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libxml2-utils
   chromium
 )

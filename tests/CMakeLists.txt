@@ -52,3 +52,20 @@ if(ANIMA_NODE AND NOT ANIMA_SANITIZE)
                    --anima $<TARGET_FILE:anima> --out ${PROJECT_BINARY_DIR}/viewer_test)
   set_tests_properties(viewer/browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
 endif()
+
+# `anima serve`: protocol, fault and stdio tests against the built CLI (Beast clients).
+anima_test_suite(server anima_server Boost::headers Threads::Threads)
+if(TARGET anima_tests_server)
+  target_compile_definitions(anima_tests_server PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+endif()
+
+# The load measurement of issue 13 (and the benchmark client of docs/BENCHMARKS.md): 100 clients
+# for a bounded time. `anima-serve-load --anima build/anima --seconds 30` is the full run.
+add_executable(anima-serve-load ${CMAKE_CURRENT_SOURCE_DIR}/server/load/serve_load.cpp)
+target_include_directories(anima-serve-load PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(anima-serve-load PRIVATE Boost::headers Threads::Threads nlohmann_json::nlohmann_json)
+target_compile_definitions(anima-serve-load PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+anima_warnings(anima-serve-load)
+add_dependencies(anima-serve-load anima)
+add_test(NAME server/load COMMAND anima-serve-load --anima $<TARGET_FILE:anima> --clients 100 --seconds 10)
+set_tests_properties(server/load PROPERTIES LABELS load TIMEOUT 60 RUN_SERIAL TRUE)

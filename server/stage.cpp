@@ -1,0 +1,313 @@
+// The shared stage of `anima serve`: one Realizer, many clients, and who gets which message
+// (docs/SERVER.md, "Client to server" and "Server to client").
+#include "server/stage.h"
+
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <iterator>
+#include <ostream>
+#include <unordered_map>
+
+#include "character/default_character.h"
+#include "character/gltf_reader.h"
+#include "character/gltf_writer.h"
+#include "realizer/feedback.h"
+#include "server/protocol.h"
+
+namespace anima::server {
+
+const std::shared_ptr<const std::string>& PoseFrame::binary() {
+  if (!binary_) {
+    auto s = std::make_shared<std::string>();
+    encodePoseFrame(frame_, time_s_, poses_, *s);
+    binary_ = std::move(s);
+  }
+  return binary_;
+}
+
+const std::shared_ptr<const std::string>& PoseFrame::json() {
+  if (!json_) {
+    auto s = std::make_shared<std::string>();
+    encodePoseJson(frame_, time_s_, poses_, *s);
+    json_ = std::move(s);
+  }
+  return json_;
+}
+
+namespace {
+
+struct Client {
+  int id = 0;
+  ClientSink* sink = nullptr;
+  bool poses = false, all_feedback = false, plans = false;
+};
+
+// What the realizer reports while a submit() runs waits until the submitter has its answer.
+struct Held {
+  bool is_feedback = true;
+  Feedback feedback;
+  std::shared_ptr<const std::string> json;  // a plan or speech message
+};
+
+std::shared_ptr<const std::string> shared(std::string s) { return std::make_shared<const std::string>(std::move(s)); }
+
+// The bytes GET /character.glb answers with. A GLB (or VRM) file is served as it is; a .gltf
+// is loaded and written as a GLB; no path: the default character.
+bool characterBytes(const std::string& path, std::vector<uint8_t>& out, std::string* error) {
+  if (path.empty()) {
+    auto glb = character::writeGlb(character::defaultCharacter());
+    if (!glb) {
+      if (error) *error = character::formatError("default character", glb.error());
+      return false;
+    }
+    out = std::move(glb.value());
+    return true;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in && !in.eof()) {
+    if (error) *error = path + ":1:1: error: cannot read the character file [IO_ERROR]";
+    return false;
+  }
+  if (bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF")) {
+    out = std::move(bytes);
+    return true;
+  }
+  auto loaded = character::loadCharacter(path);
+  if (!loaded) {
+    if (error) *error = character::formatError(path, loaded.error());
+    return false;
+  }
+  auto glb = character::writeGlb(loaded.value());
+  if (!glb) {
+    if (error) *error = character::formatError(path, glb.error());
+    return false;
+  }
+  out = std::move(glb.value());
+  return true;
+}
+
+}  // namespace
+
+struct Stage::Impl {
+  StageOptions options;
+  std::unique_ptr<Realizer> realizer;
+  std::vector<uint8_t> glb;
+  std::vector<Client> clients;
+  int next_client = 1;
+  int announced_characters = 0;
+
+  // Block id (XML-escaped, as feedback lines carry it) → the client that submitted it. An entry
+  // goes with the block's end, its client, or once nothing is planned or running.
+  std::unordered_map<std::string, int> owners;
+  bool submitting = false;
+  std::vector<Held> held;
+
+  // Speech audio for GET /audio/N.wav, oldest first.
+  std::deque<std::pair<int, std::shared_ptr<const std::vector<uint8_t>>>> audio;
+  size_t audio_bytes = 0;
+  int next_audio = 1;
+
+  std::vector<Pose> poses;  // reused every frame
+  int64_t last_frame = -1;
+
+  Client* find(int id) {
+    for (auto& c : clients)
+      if (c.id == id) return &c;
+    return nullptr;
+  }
+
+  void routeFeedback(const Feedback& f, int submitter) {
+    const std::string id(feedbackBlockId(f.xml));
+    auto it = owners.find(id);
+    const int owner = it != owners.end() ? it->second : submitter;
+    for (auto& c : clients)
+      if (c.id == owner || c.all_feedback) c.sink->sendFeedback(f);
+    if (it != owners.end() && isBlockEnd(f.xml)) owners.erase(it);
+  }
+
+  void toPlanSubscribers(const std::shared_ptr<const std::string>& json) {
+    for (auto& c : clients)
+      if (c.plans) c.sink->sendJson(json);
+  }
+
+  void onFeedback(const Feedback& f) {
+    if (submitting) {
+      held.push_back({true, f, nullptr});
+      return;
+    }
+    routeFeedback(f, -1);
+  }
+
+  void onJson(std::shared_ptr<const std::string> json) {
+    if (submitting) {
+      held.push_back({false, {}, std::move(json)});
+      return;
+    }
+    toPlanSubscribers(json);
+  }
+
+  std::string keepAudio(const SpeechInfo& s) {
+    if (!s.wav || s.wav->empty()) return {};
+    const int n = next_audio++;
+    audio.emplace_back(n, s.wav);
+    audio_bytes += s.wav->size();
+    while (audio.size() > 1 && (audio.size() > options.audio_keep_count || audio_bytes > options.audio_keep_bytes)) {
+      audio_bytes -= audio.front().second->size();
+      audio.pop_front();
+    }
+    return "/audio/" + std::to_string(n) + ".wav";
+  }
+
+  // Characters that markup named since the last look, to everyone.
+  void announceCharacters() {
+    const int n = realizer->characterCount();
+    for (int i = announced_characters; i < n; ++i) {
+      auto json = shared(characterJson(i, realizer->character(i), true));
+      for (auto& c : clients) c.sink->sendJson(json);
+    }
+    announced_characters = std::max(announced_characters, n);
+  }
+
+  void sendError(int client, std::string_view message, std::string_view code) {
+    if (Client* c = find(client)) c->sink->sendJson(shared(errorJson(message, code)));
+  }
+
+  void submit(int client, std::string_view markup, std::string_view name) {
+    submitting = true;
+    held.clear();
+    SubmitResult r = realizer->submit(markup, name);
+    submitting = false;
+    if (options.diagnostics)
+      for (const auto& d : r.diagnostics) *options.diagnostics << d << '\n';
+    announceCharacters();
+    if (Client* c = find(client)) c->sink->sendJson(shared(submittedJson(r)));
+    for (const auto& b : r.blocks) owners[realizer::xmlEscape(b)] = client;
+    std::vector<Held> events;
+    events.swap(held);
+    for (const Held& h : events) {
+      if (h.is_feedback) {
+        routeFeedback(h.feedback, client);
+      } else {
+        toPlanSubscribers(h.json);
+      }
+    }
+  }
+
+  void run(int client, const Command& cmd) {
+    if (!cmd.error.empty()) {
+      sendError(client, cmd.error, cmd.error_code);
+      return;
+    }
+    if (Client* c = find(client)) {
+      if (cmd.poses) c->poses = *cmd.poses;
+      if (cmd.plans) c->plans = *cmd.plans;
+      if (cmd.all_feedback) c->all_feedback = *cmd.all_feedback;
+    }
+    if (cmd.markup) submit(client, *cmd.markup, cmd.name);
+    if (cmd.ping) {
+      if (Client* c = find(client)) c->sink->sendJson(shared(pongJson(*cmd.ping, realizer->now())));
+    }
+  }
+};
+
+Stage::Stage() : impl_(std::make_unique<Impl>()) {}
+Stage::~Stage() = default;
+
+std::unique_ptr<Stage> Stage::create(const StageOptions& options, std::string* error) {
+  std::unique_ptr<Stage> stage(new Stage());
+  Impl& m = *stage->impl_;
+  m.options = options;
+  m.options.realizer.wall_clock = true;
+  if (!characterBytes(options.realizer.character_path, m.glb, error)) return nullptr;
+  m.realizer = Realizer::create(m.options.realizer, error);
+  if (!m.realizer) return nullptr;
+  m.announced_characters = m.realizer->characterCount();
+  m.realizer->onFeedback([&m](const Feedback& f) { m.onFeedback(f); });
+  m.realizer->onPlan([&m](const PlanInfo& p) { m.onJson(shared(planJson(p))); });
+  m.realizer->onSpeech([&m](const SpeechInfo& s) { m.onJson(shared(speechJson(s, m.keepAudio(s)))); });
+  return stage;
+}
+
+int Stage::connect(ClientSink& sink) {
+  Impl& m = *impl_;
+  const int id = m.next_client++;
+  m.clients.push_back({id, &sink});
+  std::vector<CharacterInfo> characters;
+  const int n = m.realizer->characterCount();
+  characters.reserve(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) characters.push_back(m.realizer->character(i));
+  m.announced_characters = std::max(m.announced_characters, n);
+  sink.sendJson(shared(helloJson(m.realizer->now(), m.options.realizer.fps, m.options.stdio ? "" : "/character.glb", characters)));
+  return id;
+}
+
+void Stage::disconnect(int client) {
+  Impl& m = *impl_;
+  std::erase_if(m.clients, [client](const Client& c) { return c.id == client; });
+  std::erase_if(m.owners, [client](const auto& kv) { return kv.second == client; });
+}
+
+void Stage::receiveText(int client, std::string_view text) {
+  if (!isValidUtf8(text)) {
+    impl_->sendError(client, "a text frame must be UTF-8", kBadUtf8);
+    return;
+  }
+  switch (classifyFrame(text)) {
+    case FrameKind::Markup:
+      impl_->submit(client, text, "-");
+      return;
+    case FrameKind::Json:
+      impl_->run(client, parseCommand(text, false));
+      return;
+    case FrameKind::Other:
+      impl_->sendError(client, "a text frame is a markup document (<...>) or a JSON command ({...})", kBadFrame);
+      return;
+  }
+}
+
+void Stage::receiveBinary(int client) {
+  impl_->sendError(client, "binary frames are not understood; send markup or JSON as text", kBadFrame);
+}
+
+void Stage::receiveLine(int client, std::string_view line) {
+  if (!isValidUtf8(line)) {
+    impl_->sendError(client, "a line must be UTF-8", kBadUtf8);
+    return;
+  }
+  impl_->run(client, parseCommand(line, true));
+}
+
+void Stage::tick() {
+  Impl& m = *impl_;
+  m.realizer->advanceTo(m.realizer->wallTime());
+  m.announceCharacters();
+  if (!m.realizer->busy()) m.owners.clear();
+  bool any = false;
+  for (const auto& c : m.clients) any = any || c.poses;
+  if (!any) return;
+  const int n = m.realizer->characterCount();
+  m.poses.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) m.realizer->pose(i, m.poses[static_cast<size_t>(i)]);
+  const double time_s = n > 0 ? m.poses[0].time_s : m.realizer->now();
+  const int64_t number = std::llround(time_s * m.options.realizer.fps);
+  if (number == m.last_frame) return;  // no new frame since the last tick
+  m.last_frame = number;
+  PoseFrame frame(static_cast<uint32_t>(std::max<int64_t>(number, 0)), time_s, m.poses);
+  for (auto& c : m.clients)
+    if (c.poses) c.sink->sendPose(frame);
+}
+
+double Stage::fps() const { return impl_->options.realizer.fps; }
+bool Stage::busy() const { return impl_->realizer->busy(); }
+double Stage::now() const { return impl_->realizer->now(); }
+const std::vector<uint8_t>& Stage::characterGlb() const { return impl_->glb; }
+
+std::shared_ptr<const std::vector<uint8_t>> Stage::audio(int n) const {
+  for (const auto& [k, wav] : impl_->audio)
+    if (k == n) return wav;
+  return nullptr;
+}
+
+}  // namespace anima::server
