@@ -156,12 +156,7 @@ anima_warnings(anima)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 anima_module(anima_server server)
-if(TARGET anima_api)
-  target_link_libraries(anima_server PUBLIC anima_api)
-else()
-  target_include_directories(anima_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-endif()
-target_link_libraries(anima_server PRIVATE anima_realizer anima_character Boost::headers Threads::Threads
+target_link_libraries(anima_server PUBLIC anima_api PRIVATE anima_realizer anima_character Boost::headers Threads::Threads
                                            nlohmann_json::nlohmann_json $<TARGET_NAME_IF_EXISTS:anima_viewer>)
 target_compile_definitions(anima_server PRIVATE $<$<TARGET_EXISTS:anima_viewer>:ANIMA_HAVE_VIEWER>
                                                 BOOST_ASIO_NO_DEPRECATED BOOST_BEAST_USE_STD_STRING_VIEW)

@@ -29,18 +29,23 @@ int serve(ServeCommandOptions& o) {
 
 void addServeCommand(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<ServeCommandOptions>();
-  CLI::App* command = app.add_subcommand("serve", "the live protocol on 127.0.0.1 (docs/SERVER.md): markup in, feedback and poses out");
+  CLI::App* command =
+      app.add_subcommand("serve", "the live protocol on 127.0.0.1 (docs/SERVER.md): markup in, feedback and poses out");
   command->add_option("--port", o->serve.port, "the TCP port (default 7430; 0: any free one, printed)")
       ->check(CLI::Range(0, 65535));
-  command->add_option("-c", o->serve.realizer.character_path, "the character (glTF/GLB/VRM); the embedded default without it")
+  command
+      ->add_option("-c", o->serve.realizer.character_path,
+                   "the character (glTF/GLB/VRM); the embedded default without it")
       ->type_name("CHAR.glb");
   command->add_flag("--stdio", o->stdio, "the protocol as JSON lines on standard input and output");
   command->add_option("--fps", o->serve.realizer.fps, "frames per second of the motion and of pose frames")
       ->check(CLI::Range(1.0, 240.0));
-  command->add_flag("--no-idle", [o](std::int64_t) { o->serve.realizer.idle = false; },
-                    "no breathing, blinks, saccades, drift or weight shift");
+  command->add_flag(
+      "--no-idle", [o](std::int64_t) { o->serve.realizer.idle = false; },
+      "no breathing, blinks, saccades, drift or weight shift");
   command->add_option("--seed", o->serve.realizer.seed, "the idle layer's pseudo-random choices (default 1)");
-  command->add_option("--character", o->serve.realizer.characters, "a character id on stage from the start (repeatable)")
+  command
+      ->add_option("--character", o->serve.realizer.characters, "a character id on stage from the start (repeatable)")
       ->type_name("ID")
       ->allow_extra_args(false);
   addSceneOption(*command, o->run.scene_path);

@@ -139,8 +139,11 @@ std::string helloJson(double time_s, double fps, std::string_view character_url,
 }
 
 std::string submittedJson(const SubmitResult& result) {
-  json j = {{"type", "submitted"}, {"time", result.time_s}, {"ok", result.ok},
-            {"blocks", result.blocks}, {"diagnostics", result.diagnostics}};
+  json j = {{"type", "submitted"},
+            {"time", result.time_s},
+            {"ok", result.ok},
+            {"blocks", result.blocks},
+            {"diagnostics", result.diagnostics}};
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -157,8 +160,11 @@ std::string planJson(const PlanInfo& plan) {
 }
 
 std::string speechJson(const SpeechInfo& speech, std::string_view url) {
-  json j = {{"type", "speech"}, {"id", speech.id}, {"character", speech.character},
-            {"start", speech.start_s}, {"duration", speech.duration_s}};
+  json j = {{"type", "speech"},
+            {"id", speech.id},
+            {"character", speech.character},
+            {"start", speech.start_s},
+            {"duration", speech.duration_s}};
   if (!url.empty()) j["url"] = url;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }

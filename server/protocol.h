@@ -62,12 +62,12 @@ void encodePoseJson(uint32_t frame, double time_s, std::span<const Pose> poses, 
 
 // What a client sent, parsed: one markup submission, subscription changes, a ping; or an error.
 struct Command {
-  std::optional<std::string> markup;     // a document to submit
-  std::string name = "-";                // its file name for diagnostics
-  std::optional<bool> poses, plans;      // subscription changes
-  std::optional<bool> all_feedback;      // "all" = true, "own" = false
-  std::optional<std::string> ping;       // the ping's value as JSON text
-  std::string error, error_code;         // non-empty: nothing else is set
+  std::optional<std::string> markup;  // a document to submit
+  std::string name = "-";             // its file name for diagnostics
+  std::optional<bool> poses, plans;   // subscription changes
+  std::optional<bool> all_feedback;   // "all" = true, "own" = false
+  std::optional<std::string> ping;    // the ping's value as JSON text
+  std::string error, error_code;      // non-empty: nothing else is set
 };
 // A JSON command (a text frame starting with '{', or one stdio line). With strings_are_markup, a
 // JSON string is a markup document (stdio).

@@ -207,7 +207,7 @@ struct Stage::Impl {
     }
     if (cmd.markup) submit(client, *cmd.markup, cmd.name);
     if (cmd.ping) {
-      if (Client* c = find(client)) c->sink->sendJson(shared(pongJson(*cmd.ping, realizer->now())));
+      if (Client* c = find(client)) c->sink->sendJson(shared(pongJson(*cmd.ping, realizer->wallTime())));
     }
   }
 };
@@ -239,7 +239,8 @@ int Stage::connect(ClientSink& sink) {
   characters.reserve(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) characters.push_back(m.realizer->character(i));
   m.announced_characters = std::max(m.announced_characters, n);
-  sink.sendJson(shared(helloJson(m.realizer->now(), m.options.realizer.fps, m.options.stdio ? "" : "/character.glb", characters)));
+  sink.sendJson(shared(
+      helloJson(m.realizer->wallTime(), m.options.realizer.fps, m.options.stdio ? "" : "/character.glb", characters)));
   return id;
 }
 
@@ -301,7 +302,7 @@ void Stage::tick() {
 
 double Stage::fps() const { return impl_->options.realizer.fps; }
 bool Stage::busy() const { return impl_->realizer->busy(); }
-double Stage::now() const { return impl_->realizer->now(); }
+double Stage::now() const { return impl_->realizer->wallTime(); }
 const std::vector<uint8_t>& Stage::characterGlb() const { return impl_->glb; }
 
 std::shared_ptr<const std::vector<uint8_t>> Stage::audio(int n) const {

@@ -49,9 +49,9 @@ class ClientSink {
 };
 
 struct StageOptions {
-  RealizerConfig realizer;          // wall_clock is forced on
-  bool stdio = false;               // JSON lines: no character_url in hello, strings are markup
-  size_t audio_keep_count = 256;    // speeches kept for GET /audio/N.wav ...
+  RealizerConfig realizer;              // wall_clock is forced on
+  bool stdio = false;                   // JSON lines: no character_url in hello, strings are markup
+  size_t audio_keep_count = 256;        // speeches kept for GET /audio/N.wav ...
   size_t audio_keep_bytes = 64u << 20;  // ... and at most this many bytes of them
   std::ostream* diagnostics = nullptr;  // where submissions' diagnostics are printed (stdio: stderr)
 };
@@ -79,7 +79,7 @@ class Stage {
   void tick();
   double fps() const;
   bool busy() const;
-  double now() const;
+  double now() const;  // seconds of the wall clock since the stage began (the realizer clock)
 
   // GET /character.glb: the -c file when it is a GLB, otherwise the character written as one.
   const std::vector<uint8_t>& characterGlb() const;

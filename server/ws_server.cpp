@@ -51,7 +51,8 @@ class Listener {
 class FrameLoop {
  public:
   FrameLoop(asio::io_context& io, Stage& stage)
-      : timer_(io), stage_(stage),
+      : timer_(io),
+        stage_(stage),
         period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / stage.fps()))) {}
 
   void start() {

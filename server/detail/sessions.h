@@ -20,7 +20,7 @@ inline constexpr int kMaxQueuedPoses = 8;             // pose frames past this a
 void startHttpSession(boost::asio::ip::tcp::socket socket, Stage& stage);
 
 // Accepts the upgrade request and serves the protocol.
-void startWebSocketSession(boost::beast::tcp_stream stream, boost::beast::http::request<boost::beast::http::string_body> request,
-                           Stage& stage);
+void startWebSocketSession(boost::beast::tcp_stream stream,
+                           boost::beast::http::request<boost::beast::http::string_body> request, Stage& stage);
 
 }  // namespace anima::server::detail

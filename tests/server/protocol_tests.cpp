@@ -40,8 +40,9 @@ TEST_CASE("feedbackBlockIdIsTheFirstIdUpToItsColonForEachKindOfLine") {
   CHECK(feedbackBlockId("<syncPointProgress" + ns + " id=\"b1:g1:stroke\" time=\"1\"/>") == "b1");
   CHECK(feedbackBlockId("<predictionFeedback" + ns + " characterId=\"anima\"><bml id=\"b7\" globalStart=\"0\"/>"
                         "</predictionFeedback>") == "b7");
-  CHECK(feedbackBlockId("<warningFeedback" + ns + " id=\"greeting.bml\" type=\"PARSING_FAILURE\">x</warningFeedback>") ==
-        "greeting.bml");
+  const std::string warning =
+      "<warningFeedback" + ns + " id=\"greeting.bml\" type=\"PARSING_FAILURE\">x</warningFeedback>";
+  CHECK(feedbackBlockId(warning) == "greeting.bml");
   CHECK(feedbackBlockId("<warningFeedback>no id</warningFeedback>").empty());
   CHECK(isBlockEnd("<blockProgress" + ns + " id=\"b1:end\" globalTime=\"2.000\"/>"));
   CHECK_FALSE(isBlockEnd("<blockProgress" + ns + " id=\"b1:start\" globalTime=\"0.000\"/>"));

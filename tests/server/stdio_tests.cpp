@@ -19,7 +19,8 @@ std::optional<nlohmann::json> nextJson(ServerProcess& p, std::chrono::millisecon
 }
 
 // Lines until one of `type` (nullopt: none in time); feedback lines seen on the way are kept.
-std::optional<nlohmann::json> untilType(ServerProcess& p, const std::string& type, std::vector<nlohmann::json>* seen = nullptr) {
+std::optional<nlohmann::json> untilType(ServerProcess& p, const std::string& type,
+                                        std::vector<nlohmann::json>* seen = nullptr) {
   for (int i = 0; i < 10000; ++i) {
     auto j = nextJson(p);
     if (!j) return std::nullopt;
@@ -70,8 +71,8 @@ TEST_CASE("stdioSpeaksTheProtocolAsJsonLinesWithPerformsFeedback") {
     for (size_t k = 0; k < a.size(); ++k) CHECK(std::fabs(a[k] - b[k]) <= kFrame + 0.002);
     // "time" is when the line became due: its globalTime, to within a frame.
     if (const double due = dueTime(xml); std::isfinite(due) && due > t0) {
-      CHECK(feedback[i]["time"].get<double>() >= due - 1e-6);
-      CHECK(feedback[i]["time"].get<double>() <= due + kFrame + 1e-6);
+      CHECK(feedback[i]["time"].get<double>() >= due - 0.0006);  // due: printed to 1 ms
+      CHECK(feedback[i]["time"].get<double>() <= due + kFrame + 0.0006);
     }
   }
 

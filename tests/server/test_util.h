@@ -98,7 +98,8 @@ inline bool readUntilEnded(WsClient& c, const std::vector<std::string>& blocks, 
   std::set<std::string> open(blocks.begin(), blocks.end());
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (!open.empty()) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
     Frame f = c.read(left);
     if (!f.ok) return false;

@@ -168,7 +168,8 @@ class ServerProcess {
         out_buf_.erase(0, nl + 1);
         return line;
       }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0 || stdout_ < 0) return std::nullopt;
       pollfd p{stdout_, POLLIN, 0};
       if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
@@ -265,7 +266,8 @@ class WsClient {
                                          std::vector<std::string>* feedback = nullptr) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return std::nullopt;
       Frame f = read(left);
       if (!f.ok) return std::nullopt;
@@ -285,7 +287,8 @@ class WsClient {
                          std::chrono::milliseconds timeout = 15000ms) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return false;
       Frame f = read(left);
       if (!f.ok) return false;
@@ -331,34 +334,36 @@ class RawClient {
   // Reads until `out` holds `needle` (true) or the close or timeout (false).
   bool readUntil(std::string& out, const std::string& needle, std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (out.find(needle) == std::string::npos) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-      if (left.count() <= 0) return false;
-      pollfd p{sock_.native_handle(), POLLIN, 0};
-      if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
-      char buf[65536];
-      ssize_t n = ::recv(sock_.native_handle(), buf, sizeof buf, 0);
-      if (n <= 0) return false;
-      out.append(buf, static_cast<size_t>(n));
-    }
+    while (out.find(needle) == std::string::npos)
+      if (readSome(out, deadline) != Read::Data) return false;
     return true;
   }
   // Everything until the server closes (true) or the timeout (false).
   bool readToClose(std::string& out, std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-      if (left.count() <= 0) return false;
-      pollfd p{sock_.native_handle(), POLLIN, 0};
-      if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
-      char buf[65536];
-      ssize_t n = ::recv(sock_.native_handle(), buf, sizeof buf, 0);
-      if (n <= 0) return true;
-      out.append(buf, static_cast<size_t>(n));
+      const Read r = readSome(out, deadline);
+      if (r != Read::Data) return r == Read::Closed;
     }
   }
 
  private:
+  enum class Read { Data, Closed, TimedOut };
+  Read readSome(std::string& out, std::chrono::steady_clock::time_point deadline) {
+    for (;;) {
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return Read::TimedOut;
+      pollfd p{sock_.native_handle(), POLLIN, 0};
+      if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
+      char buf[65536];
+      const ssize_t n = ::recv(sock_.native_handle(), buf, sizeof buf, 0);
+      if (n <= 0) return Read::Closed;
+      out.append(buf, static_cast<size_t>(n));
+      return Read::Data;
+    }
+  }
+
   asio::io_context io_;
   tcp::socket sock_{io_};
 };

@@ -21,6 +21,57 @@ std::string submitJson(const std::string& markup, const std::string& name) {
   return nlohmann::json{{"submit", markup}, {"name", name}}.dump();
 }
 
+// Submits the documents one after the other, each once the one before has ended, and checks that
+// the feedback equals `anima perform`'s for the same documents at the same times, each line
+// delivered within a frame (plus jitter) of its time.
+void checkFeedbackEqualsPerforms(const std::vector<std::string>& docs) {
+  ServerProcess server(ANIMA_CLI, {});
+  requireStarted(server);
+  WsClient c;
+  connectPastHello(c, server);
+  const double offset = clockOffset(c);  // server clock - local steady clock
+  std::vector<TimedLine> live;
+  std::string perform_args = "perform";
+  for (const std::string& doc : docs) {
+    CAPTURE(doc);
+    REQUIRE(c.sendText(submitJson(slurp(std::string(ANIMA_SOURCE_DIR) + "/" + doc), doc)));
+    std::vector<std::string> early;
+    auto submitted = c.readJson("submitted", 10000ms, &early);
+    REQUIRE(submitted);
+    CHECK(early.empty());  // the answer comes before the feedback
+    const double t0 = (*submitted)["time"].get<double>();
+    const auto blocks = (*submitted)["blocks"].get<std::vector<std::string>>();
+    CHECK((*submitted)["ok"] == (doc.find("unreadable") == std::string::npos));
+    perform_args += " " + doc + "@" + fixed(t0, 9);
+    if (blocks.empty()) {
+      // Nothing planned: the warning comes with the answer.
+      Frame f = c.read(5000ms);
+      REQUIRE(f.ok);
+      CHECK(f.data.find("id=\"" + doc + "\"") != std::string::npos);
+      live.push_back({f.data, secondsNow() + offset});
+    } else {
+      // Each document has ended before the next is sent, so perform's order is the same.
+      REQUIRE(readUntilEnded(c, blocks, offset, live));
+    }
+  }
+  // The same documents at the same times through `perform`: the same lines.
+  const std::vector<std::string> expected = lines(runAnima(perform_args, ANIMA_SOURCE_DIR).out);
+  REQUIRE(live.size() == expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    CAPTURE(expected[i]);
+    CAPTURE(live[i].line);
+    CHECK(stripTimes(live[i].line) == stripTimes(expected[i]));
+    const auto a = timesOf(live[i].line), b = timesOf(expected[i]);
+    REQUIRE(a.size() == b.size());
+    for (size_t k = 0; k < a.size(); ++k) CHECK(std::fabs(a[k] - b[k]) <= kFrame + 0.002);
+    // Delivered live: not before its time, and within a frame (plus jitter) after it.
+    if (const double due = dueTime(live[i].line); std::isfinite(due)) {
+      CHECK(live[i].received_s >= due - kJitter);
+      CHECK(live[i].received_s <= due + kFrame + kJitter);
+    }
+  }
+}
+
 }  // namespace
 
 TEST_SUITE("server") {
@@ -54,58 +105,13 @@ TEST_CASE("helloComesFirstAndNamesTheCharactersBonesNodesAndMorphTargets") {
 }
 
 TEST_CASE("feedbackEqualsPerformsForTheSameDocumentsSubmittedAtTheSameTimes") {
-  ServerProcess server(ANIMA_CLI, {});
-  requireStarted(server);
-  WsClient c;
-  connectPastHello(c, server);
-  const double offset = clockOffset(c);  // server clock - local steady clock
-  struct Doc {
-    std::string dir, name;
-  };
-  const std::vector<Doc> docs = {{kServerData, "greeting.bml"},
-                                 {kCore, "testbeatgesture.xml"},
-                                 {std::string(ANIMA_SOURCE_DIR) + "/examples", "seed_fml.fml"},
-                                 {std::string(ANIMA_SOURCE_DIR) + "/examples", "seed_mpml.mpml"},
-                                 {kServerData, "unreadable.bml"}};
-  for (const Doc& doc : docs) {
-    CAPTURE(doc.name);
-    REQUIRE(c.sendText(submitJson(slurp(doc.dir + "/" + doc.name), doc.name)));
-    std::vector<std::string> early;
-    auto submitted = c.readJson("submitted", 10000ms, &early);
-    REQUIRE(submitted);
-    CHECK(early.empty());  // the answer comes before the feedback
-    const double t0 = (*submitted)["time"].get<double>();
-    const auto blocks = (*submitted)["blocks"].get<std::vector<std::string>>();
-    CHECK((*submitted)["ok"] == (doc.name != "unreadable.bml"));
+  // Paths from the source tree, given as the submission's name so that the warnings' ids match.
+  checkFeedbackEqualsPerforms({"tests/data/conformance/bml/realizertester/bml-1/core/testbeatgesture.xml",
+                               "examples/seed_fml.fml", "examples/seed_mpml.mpml", "tests/data/server/unreadable.bml"});
+}
 
-    const RunResult perform = runAnima("perform " + doc.name + "@" + fixed(t0, 9), doc.dir);
-    const std::vector<std::string> expected = lines(perform.out);
-    std::vector<TimedLine> live;
-    if (blocks.empty()) {
-      // Nothing planned: the warnings come with the answer.
-      while (live.size() < expected.size()) {
-        Frame f = c.read(5000ms);
-        REQUIRE(f.ok);
-        live.push_back({f.data, secondsNow() + offset});
-      }
-    } else {
-      REQUIRE(readUntilEnded(c, blocks, offset, live));
-    }
-    REQUIRE(live.size() == expected.size());
-    for (size_t i = 0; i < expected.size(); ++i) {
-      CAPTURE(expected[i]);
-      CAPTURE(live[i].line);
-      CHECK(stripTimes(live[i].line) == stripTimes(expected[i]));
-      const auto a = timesOf(live[i].line), b = timesOf(expected[i]);
-      REQUIRE(a.size() == b.size());
-      for (size_t k = 0; k < a.size(); ++k) CHECK(std::fabs(a[k] - b[k]) <= kFrame + 0.002);
-      // Delivered live: not before its time, and within a frame (plus jitter) after it.
-      if (const double due = dueTime(live[i].line); std::isfinite(due) && due > t0 + kFrame) {
-        CHECK(live[i].received_s >= due - kJitter);
-        CHECK(live[i].received_s <= due + kFrame + kJitter);
-      }
-    }
-  }
+TEST_CASE("speechFeedbackEqualsPerformsWithTheSameVoice") {
+  checkFeedbackEqualsPerforms({"tests/data/server/greeting.bml"});
 }
 
 TEST_CASE("aReplaceSentWhileAGestureRunsEndsTheFirstBlockEarly") {

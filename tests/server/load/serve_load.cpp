@@ -50,14 +50,19 @@ struct Stats {
 const char* kBlocks[] = {
     R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><gesture id="g1" lexeme="BEAT"/></bml>)",
     R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><head id="h1" lexeme="NOD"/></bml>)",
-    R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><gesture id="g1" lexeme="BEAT" mode="LEFT_HAND"/><head id="h1" lexeme="SHAKE" start="g1:stroke"/></bml>)",
+    R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><gesture id="g1" lexeme="BEAT" mode="LEFT_HAND"/>)"
+    R"(<head id="h1" lexeme="SHAKE" start="g1:stroke"/></bml>)",
 };
 
 // One client: submit, wait for the start (timed) and the end, pause, again.
 class LoadClient : public std::enable_shared_from_this<LoadClient> {
  public:
   LoadClient(asio::io_context& io, int index, Stats& stats, const bool& running)
-      : ws_(io), pause_(io), index_(index), rng_(static_cast<unsigned>(index) * 7919u + 1), stats_(stats),
+      : ws_(io),
+        pause_(io),
+        index_(index),
+        rng_(static_cast<unsigned>(index) * 7919u + 1),
+        stats_(stats),
         running_(running) {}
 
   void start(int port) {
@@ -202,9 +207,10 @@ int runLoad(const Args& a, int port, pid_t pid) {
 
   const double p50 = percentile(stats.latency_ms, 50), p90 = percentile(stats.latency_ms, 90),
                p99 = percentile(stats.latency_ms, 99), worst = percentile(stats.latency_ms, 100);
-  std::printf("clients %d, %.0f s: %d blocks submitted, %d accepted, %d started, %d ended, %d errors, %d disconnected\n",
-              a.clients, a.seconds, stats.submitted, stats.accepted, stats.started, stats.ended, stats.errors,
-              stats.disconnected);
+  std::printf(
+      "clients %d, %.0f s: %d blocks submitted, %d accepted, %d started, %d ended, %d errors, %d disconnected\n",
+      a.clients, a.seconds, stats.submitted, stats.accepted, stats.started, stats.ended, stats.errors,
+      stats.disconnected);
   std::printf("submit-to-start feedback: p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms\n", p50, p90, p99, worst);
   bool ok = true;
   auto fail = [&ok](const char* why) {
@@ -221,7 +227,8 @@ int runLoad(const Args& a, int port, pid_t pid) {
   }
   if (stats.disconnected > 0) fail("clients were disconnected");
   if (stats.accepted == 0) fail("no block accepted");
-  if (stats.started != stats.accepted || stats.ended != stats.accepted) fail("an accepted block lacks its start or end");
+  if (stats.started != stats.accepted || stats.ended != stats.accepted)
+    fail("an accepted block lacks its start or end");
   if (!(p99 < 5.0)) fail("p99 submit-to-start feedback is not under 5 ms");
   std::printf("%s\n", ok ? "PASS" : "FAIL");
   return ok ? 0 : 1;
@@ -251,11 +258,12 @@ int runPoses(const Args& a, int port) {
     bytes += f.data.size();
   }
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::printf("characters %zu at %.0f fps: %.1f pose frames/s received (%zu frames, numbers %u..%u, %zu skipped), "
-              "%.0f bytes/frame, %.2f MB/s\n",
-              (*hello)["characters"].size(), a.fps, static_cast<double>(frames) / s, frames, first, last,
-              static_cast<size_t>(last - first + 1) - frames, static_cast<double>(bytes) / static_cast<double>(frames),
-              static_cast<double>(bytes) / s / 1e6);
+  std::printf(
+      "characters %zu at %.0f fps: %.1f pose frames/s received (%zu frames, numbers %u..%u, %zu skipped), "
+      "%.0f bytes/frame, %.2f MB/s\n",
+      (*hello)["characters"].size(), a.fps, static_cast<double>(frames) / s, frames, first, last,
+      static_cast<size_t>(last - first + 1) - frames, static_cast<double>(bytes) / static_cast<double>(frames),
+      static_cast<double>(bytes) / s / 1e6);
   return 0;
 }
 
@@ -272,15 +280,24 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (k == "--anima") a.anima = value();
-    else if (k == "--port") a.port = std::stoi(value());
-    else if (k == "--clients") a.clients = std::stoi(value());
-    else if (k == "--seconds") a.seconds = std::stod(value());
-    else if (k == "--poses") a.poses = true;
-    else if (k == "--characters") a.characters = std::stoi(value());
-    else if (k == "--fps") a.fps = std::stod(value());
+    if (k == "--anima")
+      a.anima = value();
+    else if (k == "--port")
+      a.port = std::stoi(value());
+    else if (k == "--clients")
+      a.clients = std::stoi(value());
+    else if (k == "--seconds")
+      a.seconds = std::stod(value());
+    else if (k == "--poses")
+      a.poses = true;
+    else if (k == "--characters")
+      a.characters = std::stoi(value());
+    else if (k == "--fps")
+      a.fps = std::stod(value());
     else {
-      std::fprintf(stderr, "usage: anima-serve-load --anima ANIMA [--clients N] [--seconds S] [--poses --characters K --fps F] [--port P]\n");
+      std::fprintf(stderr,
+                   "usage: anima-serve-load --anima ANIMA [--clients N] [--seconds S] [--poses --characters K --fps F] "
+                   "[--port P]\n");
       return 2;
     }
   }
