@@ -137,7 +137,9 @@ std::unique_ptr<Realizer> Realizer::create(const RealizerConfig& config, std::st
     for (const auto& v : config.voices)
       if (auto why = speech::parseVoiceOption(v, m.voices)) return fail("--voice " + v + ": " + *why);
     m.tts = std::make_shared<speech::FliteSpeechTiming>(m.voices.all ? *m.voices.all : speech::FliteVoice());
-    m.voiced = options.characters;
+    // As `perform` gives voices: to the ids named, in order of appearance (the unnamed default
+    // character speaks with the first voice).
+    m.voiced = config.characters;
     for (const auto& a : speech::assignVoices(m.voiced, m.voices)) m.tts->setVoice(a.character, a.voice);
     options.tts = m.tts;
   } else if (config.tts != "text") {

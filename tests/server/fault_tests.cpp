@@ -110,7 +110,9 @@ TEST_CASE("aFrameOver4MiBClosesThatConnectionWith1009") {
     REQUIRE(raw.readUntil(out, "\r\n\r\n", 5000ms));  // a client waits for the 101 (RFC 6455 4.1)
     std::string frame = {'\x81', static_cast<char>(0x80 | 127)};
     for (int shift = 56; shift >= 0; shift -= 8) frame += static_cast<char>((10'000'000ull >> shift) & 0xff);
-    frame += std::string(4, '\0') + std::string(65536, ' ');  // mask key 0, the first 64 KiB
+    // Mask key 0 and the first KiB: small enough to be in the socket before the server answers
+    // (a larger part may meet the reset that follows its close).
+    frame += std::string(4, '\0') + std::string(1024, ' ');
     REQUIRE(raw.send(frame));
     CHECK(raw.readToClose(out, 5000ms));
     CHECK(out.rfind("HTTP/1.1 101", 0) == 0);
