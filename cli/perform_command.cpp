@@ -20,7 +20,7 @@ struct PerformOptions {
 };
 
 // On the wall clock, what the voice says is heard through the default output device.
-void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeechTiming& tts,
+void startSpeech(const realizer::SessionResult& result, const speech::SynthesizedSpeechTiming& tts,
                  const speech::PrerecordedSpeechTiming* recorded, audio::LivePlayer& player) {
   if (auto warning = player.takeWarning()) {
     std::cerr << "anima: " << *warning << "; the speech is not heard\n";
@@ -43,7 +43,7 @@ void startSpeech(const realizer::SessionResult& result, const speech::FliteSpeec
 }
 
 int perform(const PerformOptions& options) {
-  std::shared_ptr<const speech::FliteSpeechTiming> tts;
+  std::shared_ptr<const speech::SynthesizedSpeechTiming> tts;
   std::shared_ptr<const speech::PrerecordedSpeechTiming> recorded;
   auto session = runSession(options.run, nullptr, &tts, &recorded);
   if (!session) return 1;

@@ -78,7 +78,7 @@ int realizeMain(const RealizeArgs& a) {
     ch = &loaded;
   }
 
-  std::shared_ptr<const speech::FliteSpeechTiming> tts;
+  std::shared_ptr<const speech::SynthesizedSpeechTiming> tts;
   std::shared_ptr<const speech::PrerecordedSpeechTiming> recorded;
   auto run_session = runSession(a.run, std::make_shared<realizer::LexemeResolver>(lexicon), &tts, &recorded);
   if (!run_session) return 1;

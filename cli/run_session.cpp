@@ -11,7 +11,7 @@
 namespace anima::cli {
 
 std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_ptr<const realizer::LexemeResolver> lexemes,
-                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts,
+                                            std::shared_ptr<const speech::SynthesizedSpeechTiming>* out_tts,
                                             std::shared_ptr<const speech::PrerecordedSpeechTiming>* out_recorded) {
   auto scene = loadScene(args.scene_path);
   if (!scene) return std::nullopt;

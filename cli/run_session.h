@@ -21,7 +21,7 @@ namespace anima::cli {
 // *out_recorded, when given, receives that timing.
 std::optional<realizer::Session> runSession(const RunOptions& options,
                                             std::shared_ptr<const realizer::LexemeResolver> lexemes = nullptr,
-                                            std::shared_ptr<const speech::FliteSpeechTiming>* out_tts = nullptr,
+                                            std::shared_ptr<const speech::SynthesizedSpeechTiming>* out_tts = nullptr,
                                             std::shared_ptr<const speech::PrerecordedSpeechTiming>* out_recorded = nullptr);
 
 // Every issue of the run on stderr, one `FILE:LINE:COL: severity: message [CODE]` a line.

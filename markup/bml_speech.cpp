@@ -1,5 +1,6 @@
 // Speech content (bml-1.0.md §5, §8, §12): <text> with <sync id> markers, the SSML description
-// level (<speak> with <mark name>), and the pre-1.0 forms (text=, raw text, <tm id time>, ref=).
+// level (<speak> with <mark name>, prosody, break, emphasis, say-as, sub: W3C SSML 1.1 §3.1-3.2),
+// and the pre-1.0 forms (text=, raw text, <tm id time>, ref=).
 #include <algorithm>
 #include <bit>
 #include <climits>
@@ -13,6 +14,7 @@
 #endif
 
 #include "markup/detail/bml_context.h"
+#include "markup/detail/ssml.h"
 
 namespace anima::markup::detail {
 namespace {
@@ -108,6 +110,125 @@ struct TextCollector {
 // Markers: their content is not read as speech text.
 bool isMarker(std::string_view local) { return sameName(local, "sync") || sameName(local, "tm") || sameName(local, "mark"); }
 
+// SSML elements whose content is read as it is, with no prosody of their own (§3.1, §3.2).
+bool isPlainSsml(std::string_view local) {
+  for (const std::string_view e : {"speak", "p", "s", "paragraph", "sentence", "voice", "lang", "token", "w", "audio"})
+    if (sameName(local, e)) return true;
+  return false;
+}
+// SSML elements whose content is not speech (§3.1.5-3.1.6 lexicon, meta, metadata; audio's desc).
+bool isSilentSsml(std::string_view local) {
+  return sameName(local, "lexicon") || sameName(local, "lookup") || sameName(local, "meta") ||
+         sameName(local, "metadata") || sameName(local, "desc");
+}
+
+// SSML spans still open while the walk is inside their element: prosody[first, end) of beh
+// close when the walk leaves the element.
+struct OpenSsml {
+  pugi::xml_node element;
+  size_t first, end;
+};
+
+enum class SsmlStep : uint8_t { Descend, SkipContent };
+
+struct SsmlWalk {
+  BmlContext& ctx;
+  Behavior& beh;
+  std::vector<OpenSsml> open;
+
+  void badValue(pugi::xml_node el, pugi::xml_attribute a, std::string_view expected) {
+    ctx.note("SSML_BAD_VALUE", ctx.src.pos(el, a),
+             "SSML <" + std::string(localName(el.name())) + "> " + a.name() + "=\"" + normaliseSpace(a.value()) +
+                 "\" is not " + std::string(expected) + "; ignored",
+             beh.id);
+  }
+  void span(std::string_view kind, std::string value, double scale, uint32_t word) {
+    ProsodySpan& p = beh.prosody.emplace_back();
+    p.first_word = word;
+    p.end_word = word;
+    p.kind = std::string(kind);
+    p.value = std::move(value);
+    p.scale = scale;
+  }
+  void pitchSpan(pugi::xml_node el, pugi::xml_attribute a, std::string_view kind, uint32_t word) {
+    const std::optional<SsmlPitch> pitch = ssmlPitch(a.value());
+    if (!pitch) return badValue(el, a, "a pitch (x-low..x-high, +20%, +2st, 120Hz)");
+    span(kind, normaliseSpace(a.value()), pitch->scale, word);
+  }
+
+  // One SSML element met at word `word`: its spans opened, its break or alias taken.
+  SsmlStep enter(pugi::xml_node el, std::string_view local, TextCollector& tc) {
+    const uint32_t word = tc.words;
+    const size_t first = beh.prosody.size();
+    if (sameName(local, "prosody")) {
+      for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
+        const std::string_view name = localName(a.name());
+        if (sameName(name, "rate")) {
+          if (const std::optional<double> r = ssmlRateScale(a.value())) span("rate", normaliseSpace(a.value()), *r, word);
+          else badValue(el, a, "a rate (x-slow..x-fast, 150%, +20%, 1.5)");
+        } else if (sameName(name, "pitch")) {
+          pitchSpan(el, a, "pitch", word);
+        } else if (sameName(name, "range")) {
+          pitchSpan(el, a, "range", word);
+        } else if (sameName(name, "volume")) {
+          if (const std::optional<double> v = ssmlVolumeScale(a.value())) span("volume", normaliseSpace(a.value()), *v, word);
+          else badValue(el, a, "a volume (silent..x-loud, +6dB, +10%, 0..100)");
+        } else if (sameName(name, "contour") || sameName(name, "duration")) {
+          ctx.note("SSML_NOT_SUPPORTED", ctx.src.pos(el, a),
+                   std::string("SSML <prosody> ") + a.name() + "= is not supported; ignored", beh.id);
+        }
+      }
+    } else if (sameName(local, "emphasis")) {
+      pugi::xml_attribute level = el.attribute("level");
+      if (level && !isSsmlEmphasisLevel(level.value())) {
+        badValue(el, level, "an emphasis level (strong, moderate, none, reduced)");
+        span("emphasis", "moderate", 1.0, word);
+      } else {
+        span("emphasis", level ? normaliseSpace(level.value()) : std::string("moderate"), 1.0, word);
+      }
+    } else if (sameName(local, "break")) {
+      // §3.2.3: time wins over strength; a break with neither is a medium one.
+      std::optional<double> seconds = 0.5;
+      if (pugi::xml_attribute t = el.attribute("time")) {
+        seconds = ssmlBreakTime_s(t.value());
+        if (!seconds) badValue(el, t, "a time (500ms, 1s)");
+      } else if (pugi::xml_attribute st = el.attribute("strength")) {
+        seconds = ssmlBreakStrength_s(st.value());
+        if (!seconds) badValue(el, st, "a break strength (none, x-weak..x-strong)");
+      }
+      if (seconds && *seconds > 0.0) span("break", secondsText(*seconds), 1.0, word);
+      return SsmlStep::SkipContent;
+    } else if (sameName(local, "say-as")) {
+      span("say-as", normaliseSpace(el.attribute("interpret-as").value()), 1.0, word);
+    } else if (sameName(local, "phoneme")) {
+      span("phoneme", normaliseSpace(el.attribute("ph").value()), 1.0, word);
+    } else if (sameName(local, "sub")) {
+      // §3.1.10: the alias is spoken instead of the content.
+      if (pugi::xml_attribute alias = el.attribute("alias"); alias && !normaliseSpace(alias.value()).empty()) {
+        tc.pending = tc.length > 0;
+        tc.in_word = false;
+        tc.add(alias.value());
+        tc.pending = true;
+        tc.in_word = false;
+        return SsmlStep::SkipContent;
+      }
+    } else if (isSilentSsml(local) || sameName(local, "description")) {
+      return SsmlStep::SkipContent;
+    } else if (!isPlainSsml(local)) {
+      ctx.note("SSML_NOT_SUPPORTED", ctx.src.posOfElement(el, el.name()),
+               "SSML element <" + std::string(el.name()) + "> is not supported; its text is spoken", beh.id);
+    }
+    if (beh.prosody.size() > first) open.push_back({el, first, beh.prosody.size()});
+    return SsmlStep::Descend;
+  }
+  // The walk leaves el after `words` words: the spans it opened end there.
+  void leave(pugi::xml_node el, uint32_t words) {
+    if (open.empty() || open.back().element != el) return;
+    for (size_t i = open.back().first; i < open.back().end; ++i) beh.prosody[i].end_word = words;
+    open.pop_back();
+  }
+};
+
 enum class Collected : uint8_t { Ok, Failed, WhitespaceDropped };
 
 // Walks container's subtree in document order (no recursion), taking text and markers.
@@ -116,7 +237,9 @@ enum class Collected : uint8_t { Ok, Failed, WhitespaceDropped };
 // matters only where it would separate two words: between text that ends in a word and text
 // that starts with one. There, when the source between them may hold one, the walk stops
 // with WhitespaceDropped (readSpeechContent then reads the tree that has them).
-Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
+// ssml: the walk's SSML state when container is an SSML description, else null (<text>: its
+// elements other than markers are read for their text only).
+Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc, SsmlWalk* ssml) {
   tc.reserve(ctx.src.sourceSpan(container));
   const bool dropped = ctx.src.whitespaceTextDropped() && ctx.src.offsetOf(container.name()) != std::string_view::npos;
   size_t text_end = 0;  // where the last text that added a character ends, in the source
@@ -191,8 +314,10 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
             m.time_s = *v;
           }
         }
+      } else if (ssml) {
+        descend = ssml->enter(n, local, tc) == SsmlStep::Descend;
       } else if (!sameName(local, "description")) {
-        descend = true;  // SSML prosody, Greta pitchaccent/boundary, MaryXML phrases: their text counts
+        descend = true;  // Greta pitchaccent/boundary, MaryXML phrases: their text counts
       }
     }
     if (descend) {
@@ -203,6 +328,7 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
     }
     // Next in document order below container: a sibling, else an ancestor's sibling.
     for (;;) {
+      if (ssml) ssml->leave(n, tc.words);
       if (const pugi::xml_node next = n.next_sibling(); next) {
         n = next;
         break;
@@ -216,18 +342,24 @@ Collected collect(BmlContext& ctx, pugi::xml_node container, Behavior& beh, Text
 
 // collect, again over the tree with white-space-only text when the first walk asks for it,
 // as if that walk had not been made (its diagnostics and markers undone).
-bool collectText(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc) {
+// ssml: read container as an SSML description (prosody spans into beh.prosody).
+bool collectText(BmlContext& ctx, pugi::xml_node container, Behavior& beh, TextCollector& tc, bool ssml = false) {
   const size_t diagnostics = ctx.out.size();
   const auto reported = ctx.reported;
-  Collected result = collect(ctx, container, beh, tc);
+  SsmlWalk walk{ctx, beh, {}};
+  Collected result = collect(ctx, container, beh, tc, ssml ? &walk : nullptr);
   if (result == Collected::WhitespaceDropped) {
     auto& items = ctx.out.items();
     items.erase(items.begin() + static_cast<ptrdiff_t>(diagnostics), items.end());
     ctx.reported = reported;
     beh.markers.clear();
+    beh.prosody.clear();
     tc = TextCollector{};
-    result = collect(ctx, ctx.src.withWhitespaceText(container), beh, tc);
+    walk.open.clear();
+    result = collect(ctx, ctx.src.withWhitespaceText(container), beh, tc, ssml ? &walk : nullptr);
   }
+  // A span over no words changes nothing (a break has no words: it sits before one).
+  std::erase_if(beh.prosody, [](const ProsodySpan& p) { return p.kind != "break" && p.first_word >= p.end_word; });
   return result == Collected::Ok;
 }
 
@@ -283,7 +415,7 @@ bool readSpeechContent(BmlContext& ctx, pugi::xml_node el, const AttributeEntry*
     pugi::xml_node speak = desc;
     for (pugi::xml_node c = desc.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element && localName(c.name()) == "speak") speak = c;
-    if (!collectText(ctx, speak, beh, tc)) return false;
+    if (!collectText(ctx, speak, beh, tc, true)) return false;
   } else if (text_el) {
     if (!collectText(ctx, text_el, beh, tc)) return false;
   } else if (ctx.legacy()) {

@@ -29,7 +29,7 @@ struct RealizeOptions {
   const GestureLexicon* lexicon = nullptr;  // nullptr: the built-in lexicon
   const scheduler::Scene* scene = nullptr;  // nullptr: the default scene
   double max_duration_s = 3600.0;           // longer runs are cut here, with a warning
-  const speech::FliteSpeechTiming* tts = nullptr;  // the session's voice: lip sync from its phones, audio out
+  const speech::SynthesizedSpeechTiming* tts = nullptr;  // the session's voice: lip sync from its phones, audio out
   const speech::PrerecordedSpeechTiming* recorded = nullptr;  // recordings (`<speech ref>`): played, their visemes used
   // Called now and then with the fraction done (0..1), e.g. for a progress bar; may be empty.
   void (*progress)(double done01, void* user) = nullptr;

@@ -5,6 +5,9 @@
 // (or a run of equal pitch) is one utterance. Word starts follow Token -> Word -> SylStructure
 // -> first segment; a word starts where the segment before its first one ends.
 #include <flite/flite.h>
+extern "C" {
+#include <flite/cst_cg.h>  // no extern "C" of its own
+}
 
 #include <cmath>
 #include <cstdlib>
@@ -71,6 +74,15 @@ double startOfWord(cst_item* word) {
 std::mutex& fliteMutex() {
   static std::mutex m;
   return m;
+}
+
+double baseF0Hz(int voice) {
+  cst_voice* v = voiceAt(voice);
+  if (kVoices[static_cast<size_t>(voice)].clustergen) {
+    if (const cst_val* db = feat_val(v->features, "cg_db")) return val_cg_db(db)->f0_mean;
+    return 0.0;
+  }
+  return get_param_float(v->features, "int_f0_target_mean", 100.0f);
 }
 
 FliteToken splitToken(int voice, std::string_view word) {

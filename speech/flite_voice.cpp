@@ -40,27 +40,25 @@ std::vector<std::string_view> splitWords(std::string_view text) {
   return words;
 }
 
-// A break value in seconds: "0.5", "0.5s", "500ms" or an SSML/SML strength; nullopt otherwise.
-std::optional<double> breakSeconds(std::string_view v) {
-  if (v == "none") return 0.0;
-  if (v == "x-weak") return 0.1;
-  if (v == "weak" || v == "short" || v == "small") return 0.25;
-  if (v == "medium") return 0.5;
-  if (v == "strong" || v == "long" || v == "large") return 1.0;
-  if (v == "x-strong") return 1.5;
-  double factor = 1.0;
-  if (v.ends_with("ms")) {
-    factor = 0.001;
-    v.remove_suffix(2);
-  } else if (v.ends_with("s")) {
-    v.remove_suffix(1);
-  }
+// A break span's value: seconds as the markup readers write them ("0.5"); nullopt otherwise.
+std::optional<double> breakSeconds(const std::string& v) {
   if (v.empty()) return std::nullopt;
-  std::string s(v);
   char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end) * factor;
-  if (end != s.c_str() + s.size() || !std::isfinite(x) || x < 0.0 || x > 60.0) return std::nullopt;
+  const double x = std::strtod(v.c_str(), &end);
+  if (end != v.c_str() + v.size() || !std::isfinite(x) || x < 0.0 || x > 60.0) return std::nullopt;
   return x;
+}
+
+// A pitch span's factor: its scale, or for hertz ("120Hz", "+10Hz": SSML) the factor that
+// takes the voice's mean F0 there.
+double pitchScale(const markup::ProsodySpan& s, double base_f0_hz) {
+  if (!s.value.ends_with("Hz") || !(base_f0_hz > 0.0)) return s.scale;
+  const std::string number = s.value.substr(0, s.value.size() - 2);
+  char* end = nullptr;
+  const double hz = std::strtod(number.c_str(), &end);
+  if (end != number.c_str() + number.size() || !std::isfinite(hz)) return 1.0;
+  const bool relative = s.value.front() == '+' || s.value.front() == '-';
+  return (relative ? base_f0_hz + hz : hz) / base_f0_hz;
 }
 
 // What the prosody spans ask of one word.
@@ -71,13 +69,13 @@ struct WordProsody {
 
 double validScale(double s) { return std::isfinite(s) && s > 0.0 ? s : 1.0; }
 
-std::vector<WordProsody> wordProsody(size_t words, std::span<const markup::ProsodySpan> spans) {
-  std::vector<WordProsody> out(words);
+// One entry per word and one more: a break after the last word (its break_before_s only).
+std::vector<WordProsody> wordProsody(size_t words, std::span<const markup::ProsodySpan> spans, double base_f0_hz) {
+  std::vector<WordProsody> out(words + 1);
   for (const markup::ProsodySpan& s : spans) {
     const size_t first = std::min<size_t>(s.first_word, words), end = std::min<size_t>(s.end_word, words);
     if (s.kind == "break") {
-      if (const std::optional<double> gap = breakSeconds(s.value); gap && first < words)
-        out[first].break_before_s += *gap;
+      if (const std::optional<double> gap = breakSeconds(s.value)) out[first].break_before_s += *gap;
       continue;
     }
     for (size_t w = first; w < end; ++w) {
@@ -85,7 +83,7 @@ std::vector<WordProsody> wordProsody(size_t words, std::span<const markup::Proso
       if (s.kind == "rate") {
         p.rate *= std::clamp(validScale(s.scale), 0.1, 10.0);
       } else if (s.kind == "pitch") {
-        p.pitch *= std::clamp(validScale(s.scale), 0.25, 4.0);
+        p.pitch *= std::clamp(validScale(pitchScale(s, base_f0_hz)), 0.25, 4.0);
       } else if (s.kind == "volume") {
         p.gain *= std::clamp(validScale(s.scale), 0.0, 4.0);
       } else if (s.kind == "emphasis") {
@@ -141,6 +139,7 @@ void appendSilence(double seconds, SpeechAudio& out) {
 // Per-word gains over the samples, each from its word's start to the next word's, with short
 // linear ramps where the gain changes.
 void applyGains(std::span<const WordProsody> prosody, SpeechAudio& out) {
+  prosody = prosody.first(out.word_starts_s.size());  // the entry after the last word has no sound
   if (std::all_of(prosody.begin(), prosody.end(), [](const WordProsody& p) { return p.gain == 1.0; })) return;
   const double rate = out.sample_rate_hz;
   const auto ramp = static_cast<double>(std::max<long long>(1, std::llround(kGainRamp_s * rate)));
@@ -203,10 +202,11 @@ void FliteVoice::render(const markup::Behavior& speech, SpeechAudio& out) const 
   out.phones.clear();
   const std::vector<std::string_view> words = splitWords(speech.text);
   out.word_starts_s.assign(words.size(), kNaN);
-  const std::vector<WordProsody> prosody = wordProsody(words.size(), speech.prosody);
+  std::vector<WordProsody> prosody;
 
   {
     std::lock_guard<std::mutex> lock(detail::fliteMutex());
+    prosody = wordProsody(words.size(), speech.prosody, detail::baseF0Hz(index_));
     // Runs of words of equal pitch and no break inside: one utterance each.
     constexpr size_t kMaxTokens = 400;  // Flite's own text front end stops at 500 tokens
     std::vector<detail::FliteToken> tokens;
@@ -236,6 +236,7 @@ void FliteVoice::render(const markup::Behavior& speech, SpeechAudio& out) const 
       token_word.push_back(w);
     }
     flush();
+    if (prosody.back().break_before_s > 0.0) appendSilence(prosody.back().break_before_s, out);
   }
 
   out.duration_s = static_cast<double>(out.samples.size()) / out.sample_rate_hz;

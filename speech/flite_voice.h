@@ -33,13 +33,14 @@ class FliteVoice {
   // Synthesizes speech.text with speech.prosody applied:
   // - rate (scale r): the words of the span last 1/r as long (Flite's local_duration_stretch);
   // - pitch (scale p): the span's mean F0 times p (int_f0_target_mean, or f0_shift for
-  //   clustergen voices); the speech is synthesized in runs of equal pitch;
+  //   clustergen voices); the speech is synthesized in runs of equal pitch; a value in hertz
+  //   ("120Hz", "+10Hz") is taken against the voice's own mean F0 instead of the scale;
   // - volume (scale v): the span's samples times v (a 5 ms ramp at each edge);
   // - emphasis (none|reduced|moderate|strong): strong 1.2x longer and 1.4x louder, moderate
   //   1.1x and 1.2x, reduced 0.95x and 0.8x;
-  // - break (value: seconds "0.5", "500ms", "0.5s" or a level x-weak..x-strong): a pause of that
-  //   length before the span's first word (the speech is cut into utterances there: at a phrase
-  //   boundary the break replaces Flite's own pause);
+  // - break (value: seconds, "0.5", as the readers write it): a pause of that length before the
+  //   span's first word, or at the end when first_word is the number of words (the speech is cut
+  //   into utterances there: at a phrase boundary the break replaces Flite's own pause);
   // other kinds (say-as, voice, phoneme, emotion, range, ...) change nothing.
   // Thread-safe: calls into libflite are serialized process-wide (each synthesis reseeds libc's
   // rand(), which the clustergen voices use for noise). Never throws; an empty text

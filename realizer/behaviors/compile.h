@@ -13,7 +13,7 @@
 #include "realizer/behaviors/program.h"
 #include "scheduler/composer.h"
 #include "scheduler/plan.h"
-#include "speech/flite_speech_timing.h"
+#include "speech/synthesized_speech_timing.h"
 #include "speech/prerecorded_timing.h"
 #include "scheduler/scene.h"
 
@@ -59,7 +59,7 @@ struct CompileOptions {
   const scheduler::Scene* scene = nullptr;  // targets; nullptr = the default scene
   const GestureLexicon* lexicon = nullptr;  // nullptr = the built-in one
   // The voice that timed the speech (the session's SpeechTiming); nullptr = the text model.
-  const speech::FliteSpeechTiming* tts = nullptr;
+  const speech::SynthesizedSpeechTiming* tts = nullptr;
   const speech::PrerecordedSpeechTiming* recorded = nullptr;  // `<speech ref>` files
   // Characters known before these plans (a live session's), in order: they keep their indices
   // and new ones follow in order of first appearance.

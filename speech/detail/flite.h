@@ -31,6 +31,10 @@ struct FliteUtterance {
 // False when Flite gave nothing.
 bool synthesizeTokens(int voice, const std::vector<FliteToken>& tokens, double pitch_scale, FliteUtterance& out);
 
+// The voice's mean F0 in hertz (int_f0_target_mean, or the clustergen model's f0_mean), what
+// a pitch factor of 1 speaks at. Caller holds fliteMutex().
+double baseF0Hz(int voice);
+
 // Splits a whitespace-free word into Flite's prepunctuation, name and punctuation with the
 // voice's text_prepunctuation / text_postpunctuation sets.
 FliteToken splitToken(int voice, std::string_view word);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "markup/reader.h"
 #include "speech/flite_speech_timing.h"
 #include "speech/flite_voice.h"
 #include "speech/voices.h"
@@ -63,6 +64,23 @@ double medianF0(const SpeechAudio& a) {
   if (f0s.empty()) return 0;
   std::sort(f0s.begin(), f0s.end());
   return f0s[f0s.size() / 2];
+}
+
+// The speech s1 of a BML document whose SSML description has the body `speak`; diagnostics to out.
+markup::Behavior ssmlSpeech(const std::string& speak, markup::Diagnostics& out) {
+  const std::string doc = "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b\">\n"
+                          "<speech id=\"s1\"><text>ignored</text><description priority=\"1\" type=\"application/ssml+xml\">\n"
+                          "<speak>" + speak + "</speak></description></speech></bml>";
+  markup::ReadOptions options;
+  options.file = "ssml.bml";
+  const markup::Document d = markup::readDocument(doc, options, out);
+  REQUIRE(d.blocks.size() == 1);
+  REQUIRE(d.blocks[0].behaviors.size() == 1);
+  return d.blocks[0].behaviors[0];
+}
+markup::Behavior ssmlSpeech(const std::string& speak) {
+  markup::Diagnostics ignored;
+  return ssmlSpeech(speak, ignored);
 }
 
 const char* kSentence = "Welcome to my humble abode, said the old man. How are you today?";
@@ -188,7 +206,7 @@ TEST_SUITE("speech") {
   TEST_CASE("aBreakProsodyInsertsAPauseOfItsLengthBeforeItsWord") {
     const SpeechAudio normal = FliteVoice().renderText(kSentence);
     markup::Behavior b = speechOf(kSentence);
-    b.prosody.push_back({3, 3, "break", "700ms", 1.0});  // "my | humble": no pause of Flite's there
+    b.prosody.push_back({3, 3, "break", "0.7", 1.0});  // "my | humble": no pause of Flite's there
     const SpeechAudio paused = FliteVoice().render(b);
     const double gap = paused.word_starts_s[3] - paused.word_starts_s[2];
     CHECK(gap == doctest::Approx(normal.word_starts_s[3] - normal.word_starts_s[2] + 0.7).epsilon(0.1));
@@ -251,5 +269,83 @@ TEST_SUITE("speech") {
     CHECK(v[2].voice.name() == "slt");
     CHECK_FALSE(parseVoiceOption("rms", o).has_value());
     CHECK(assignVoices(ids, o)[0].voice.name() == "rms");
+  }
+
+  TEST_CASE("ssmlProsodyRateSlowInABmlDescriptionLengthensTheSpeechAndItsWords") {
+    const SpeechAudio plain = FliteVoice().render(ssmlSpeech("Welcome to my humble abode, said the old man."));
+    const SpeechAudio slow =
+        FliteVoice().render(ssmlSpeech(R"(<prosody rate="slow">Welcome to my humble abode, said the old man.</prosody>)"));
+    REQUIRE(plain.word_starts_s.size() == 9);
+    REQUIRE(slow.word_starts_s.size() == 9);
+    CHECK(slow.duration_s > plain.duration_s * 1.2);  // slow = 0.75: about 1.33x
+    for (size_t w = 1; w < 9; ++w) CHECK(slow.word_starts_s[w] > plain.word_starts_s[w]);
+    // And through the scheduler's interface, as `anima schedule` asks.
+    FliteSpeechTiming timing;
+    CHECK(timing.time(ssmlSpeech(R"(<prosody rate="x-slow">Welcome to my humble abode.</prosody>)")).duration_s >
+          timing.time(ssmlSpeech("Welcome to my humble abode.")).duration_s * 1.5);
+  }
+
+  TEST_CASE("ssmlBreakAddsItsTimeBetweenTheWordsAndMarksStayMonotonicInsideTheAudio") {
+    const SpeechAudio plain = FliteVoice().render(ssmlSpeech("Welcome to my <mark name=\"m1\"/>humble abode."));
+    const markup::Behavior b = ssmlSpeech(R"(Welcome <mark name="m0"/>to my <break time="500ms"/><mark name="m1"/>humble abode.<mark name="m2"/>)");
+    REQUIRE(b.markers.size() == 3);
+    const SpeechAudio paused = FliteVoice().render(b);
+    const double gap = paused.word_starts_s[3] - paused.word_starts_s[2];
+    CHECK(gap == doctest::Approx(plain.word_starts_s[3] - plain.word_starts_s[2] + 0.5).epsilon(0.1));
+    // At least the break longer; a little more, as "humble abode." is spoken as an utterance of its own.
+    CHECK(paused.duration_s > plain.duration_s + 0.48);
+    CHECK(paused.duration_s < plain.duration_s + 0.8);
+    REQUIRE(paused.marker_s.size() == 3);
+    double prev = 0.0;
+    for (double t : paused.marker_s) {
+      CHECK(t >= prev);
+      CHECK(t <= paused.duration_s);
+      prev = t;
+    }
+    CHECK(paused.marker_s[1] == paused.word_starts_s[3]);  // the mark after the break: at "humble"
+    CHECK(paused.marker_s[2] == paused.duration_s);
+    // The samples inside the break are silence.
+    const auto sr = static_cast<double>(paused.sample_rate_hz);
+    const auto from = static_cast<size_t>((paused.word_starts_s[3] - 0.45) * sr);
+    CHECK(rms(paused.samples, from, from + static_cast<size_t>(0.3 * sr)) < 1e-4);
+  }
+
+  TEST_CASE("ssmlEmphasisChangesTheAudioOfItsWordsOnly") {
+    const SpeechAudio plain = FliteVoice().render(ssmlSpeech("This is very nice."));
+    const SpeechAudio strong = FliteVoice().render(ssmlSpeech(R"(This is <emphasis level="strong">very</emphasis> nice.)"));
+    CHECK(strong.samples != plain.samples);
+    const double plain_very = plain.word_starts_s[3] - plain.word_starts_s[2];
+    const double strong_very = strong.word_starts_s[3] - strong.word_starts_s[2];
+    CHECK(strong_very > plain_very * 1.1);
+    CHECK(strong.word_starts_s[2] == doctest::Approx(plain.word_starts_s[2]).epsilon(0.05));
+    const SpeechAudio reduced = FliteVoice().render(ssmlSpeech(R"(This is <emphasis level="reduced">very</emphasis> nice.)"));
+    CHECK(reduced.word_starts_s[3] - reduced.word_starts_s[2] < plain_very);
+  }
+
+  TEST_CASE("ssmlPitchAndVolumeChangeTheVoiceAndHertzAreTakenAgainstTheVoicesMean") {
+    const char* text = "Welcome to my humble abode, said the old man.";
+    const double f0 = medianF0(FliteVoice().render(ssmlSpeech(text)));
+    const double up = medianF0(FliteVoice().render(ssmlSpeech(std::string("<prosody pitch=\"+4st\">") + text + "</prosody>")));
+    const double hz = medianF0(FliteVoice().render(ssmlSpeech(std::string("<prosody pitch=\"160Hz\">") + text + "</prosody>")));
+    CHECK(up > f0 * 1.12);
+    CHECK(hz == doctest::Approx(160.0).epsilon(0.2));
+    const SpeechAudio plain = FliteVoice().render(ssmlSpeech(text));
+    const SpeechAudio loud = FliteVoice().render(ssmlSpeech(std::string("<prosody volume=\"+6dB\">") + text + "</prosody>"));
+    CHECK(rms(loud.samples, 0, loud.samples.size()) ==
+          doctest::Approx(2.0 * rms(plain.samples, 0, plain.samples.size())).epsilon(0.05));
+  }
+
+  TEST_CASE("badSsmlValuesAreDiagnosedAtTheirPositionAndTheSpeechIsAsWithoutThem") {
+    markup::Diagnostics diags;
+    const markup::Behavior b = ssmlSpeech(R"(This <prosody rate="zippy" volume="11dB">is</prosody> <break time="-1s"/>nice.)", diags);
+    REQUIRE(diags.size() == 3);
+    for (const markup::Diagnostic& d : diags.items()) {
+      CHECK(d.code == "SSML_BAD_VALUE");
+      CHECK(d.severity == markup::Severity::Warning);
+      CHECK(markup::formatDiagnostic(d).starts_with("ssml.bml:3:"));
+    }
+    CHECK(diags.items()[0].pos.column == 22);  // rate= after the 21 characters "<speak>This <prosody "
+    const SpeechAudio plain = FliteVoice().render(ssmlSpeech("This is nice."));
+    CHECK(FliteVoice().render(b).samples == plain.samples);
   }
 }
