@@ -24,6 +24,8 @@ option(ANIMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(ANIMA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(ANIMA_BENCH "Build anima-bench (Google Benchmark)" ON)
 option(ANIMA_TESTS "Build the doctest suites" ON)
+# eSpeak NG is GPL-3.0-or-later: with this on, anima and the test binaries link it and are GPL.
+option(ANIMA_ESPEAK "Build the optional eSpeak NG speech backend (--tts espeak; GPL, off by default)" OFF)
 set(ANIMA_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under CTest")
 
 find_package(pugixml REQUIRED)
@@ -57,9 +59,14 @@ if(ANIMA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# One library per module folder; sources are the folder's .cpp files.
+# One library per module folder; sources are the folder's .cpp files, except those under the
+# sub-folders named after EXCLUDE (optional backends with a target of their own).
 function(anima_module name dir)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "EXCLUDE")
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  foreach(sub IN LISTS arg_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${sub}/")
+  endforeach()
   if(sources)
     add_library(${name} STATIC ${sources})
     target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -120,7 +127,7 @@ foreach(lib flite_cmu_us_kal flite_cmu_us_kal16 flite_cmu_us_awb flite_cmu_us_rm
   find_library(ANIMA_LIB_${lib} ${lib} REQUIRED)
   list(APPEND ANIMA_FLITE_LIBRARIES ${ANIMA_LIB_${lib}})
 endforeach()
-anima_module(anima_speech speech)
+anima_module(anima_speech speech EXCLUDE espeak)
 anima_link(anima_speech PUBLIC anima_scheduler anima_markup anima_face anima_audio PRIVATE ${ANIMA_FLITE_LIBRARIES})
 target_include_directories(anima_speech SYSTEM PRIVATE ${ANIMA_FLITE_INCLUDE_DIR})
 target_link_libraries(anima_speech PRIVATE nlohmann_json::nlohmann_json)
@@ -150,10 +157,25 @@ anima_warnings(anima_shared)
 # The viewer page `anima serve` serves: index.html and its bundled script (viewer/CMakeLists.txt).
 add_subdirectory(viewer)
 
+# The optional eSpeak NG backend (speech/espeak/, never in the default build: GPL).
+if(ANIMA_ESPEAK)
+  find_path(ANIMA_ESPEAK_INCLUDE_DIR espeak-ng/speak_lib.h REQUIRED)
+  find_library(ANIMA_LIB_espeak espeak-ng REQUIRED)
+  file(GLOB espeak_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/speech/espeak/*.cpp)
+  add_library(anima_speech_espeak STATIC ${espeak_sources})
+  target_link_libraries(anima_speech_espeak PUBLIC anima_speech PRIVATE ${ANIMA_LIB_espeak})
+  target_include_directories(anima_speech_espeak SYSTEM PRIVATE ${ANIMA_ESPEAK_INCLUDE_DIR})
+  anima_warnings(anima_speech_espeak)
+endif()
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(anima ${cli_sources})
 target_link_libraries(anima PRIVATE anima_api anima_realizer nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(anima PRIVATE ANIMA_VERSION="${PROJECT_VERSION}")
+if(ANIMA_ESPEAK)
+  target_link_libraries(anima PRIVATE anima_speech_espeak)
+  target_compile_definitions(anima PRIVATE ANIMA_HAVE_ESPEAK=1)
+endif()
 anima_warnings(anima)
 
 # `anima serve` (docs/SERVER.md) on the embedding API; Boost.Beast and Asio (headers only, Debian's

@@ -2,6 +2,9 @@
 
 #include "realizer/scene_file.h"
 #include "speech/voices.h"
+#if defined(ANIMA_HAVE_ESPEAK)
+#include "speech/espeak/espeak_speech_timing.h"
+#endif
 
 #include <CLI/CLI.hpp>
 #include <charconv>
@@ -83,20 +86,47 @@ void addEventOption(CLI::App& command, std::vector<markup::ExternalEvent>& out) 
       ->allow_extra_args(false);
 }
 
+namespace {
+
+// An error message for an eSpeak NG --voice value (NAME or ID=NAME), or nullopt.
+std::optional<std::string> eSpeakVoiceError([[maybe_unused]] const std::string& value) {
+#if defined(ANIMA_HAVE_ESPEAK)
+  const size_t eq = value.find('=');
+  const std::string name = eq == std::string::npos ? value : value.substr(eq + 1);
+  if (eq == 0 || !speech::eSpeakHasVoice(name)) return "eSpeak NG has no voice \"" + name + "\" (voices are languages with an optional variant: en-us, en, en-us+f3)";
+  return std::nullopt;
+#else
+  return std::string("this anima was built without eSpeak NG (-DANIMA_ESPEAK=ON)");
+#endif
+}
+
+}  // namespace
+
 void addSpeechOptions(CLI::App& command, RunOptions& out) {
+#if defined(ANIMA_HAVE_ESPEAK)
+  command.add_option("--tts", out.tts, "speech timing: flite (the voice, default), espeak (eSpeak NG) or text (the text model, no audio)")
+      ->check(CLI::IsMember({"flite", "espeak", "text"}));
+#else
   command.add_option("--tts", out.tts, "speech timing: flite (the voice, default) or text (the text model, no audio)")
       ->check(CLI::IsMember({"flite", "text"}));
+#endif
+  // CLI11 runs the callbacks in the order the options were added: --tts is known here.
   command
       .add_option_function<std::vector<std::string>>(
           "--voice",
           [&out](const std::vector<std::string>& values) {
             for (const auto& v : values) {
-              speech::VoiceOptions check;
-              if (auto error = speech::parseVoiceOption(v, check)) throw CLI::ValidationError("--voice: " + *error);
+              if (out.tts == "espeak") {
+                if (auto error = eSpeakVoiceError(v)) throw CLI::ValidationError("--voice: " + *error);
+              } else {
+                speech::VoiceOptions check;
+                if (auto error = speech::parseVoiceOption(v, check)) throw CLI::ValidationError("--voice: " + *error);
+              }
               out.voices.push_back(v);
             }
           },
-          "a Flite voice (kal16, kal, awb, rms, slt) for every character, or ID=NAME for one (repeatable)")
+          "a Flite voice (kal16, kal, awb, rms, slt; with --tts espeak an eSpeak NG voice such as en-us, en or "
+          "en-us+f3) for every character, or ID=NAME for one (repeatable)")
       ->type_name("NAME|ID=NAME")
       ->allow_extra_args(false);
 }

@@ -7,6 +7,9 @@
 #include "markup/diagnostics.h"
 #include "markup/reader.h"
 #include "speech/voices.h"
+#if defined(ANIMA_HAVE_ESPEAK)
+#include "speech/espeak/espeak_speech_timing.h"
+#endif
 
 namespace anima::cli {
 
@@ -42,6 +45,19 @@ std::optional<realizer::Session> runSession(const RunOptions& args, std::shared_
   options.scene = std::move(*scene);
   options.events = args.events;
   options.lexemes = std::move(lexemes);
+#if defined(ANIMA_HAVE_ESPEAK)
+  if (args.tts == "espeak") {
+    // --voice NAME for every character, ID=NAME for one (checked when parsed).
+    std::string all(speech::kDefaultESpeakVoice);
+    for (const auto& v : args.voices)
+      if (v.find('=') == std::string::npos) all = v;
+    auto tts = std::make_shared<speech::ESpeakSpeechTiming>(all);
+    for (const auto& v : args.voices)
+      if (const size_t eq = v.find('='); eq != std::string::npos) tts->setVoice(v.substr(0, eq), v.substr(eq + 1));
+    options.speech = tts;
+    if (out_tts) *out_tts = tts;
+  }
+#endif
   if (args.tts == "flite") {
     speech::VoiceOptions voices;
     for (const auto& v : args.voices) speech::parseVoiceOption(v, voices);  // checked when parsed

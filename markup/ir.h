@@ -70,8 +70,10 @@ struct SpeechMarker {
 };
 
 // Prosody or text interpretation over a word range of a speech (VHML SML: rate, pitch, volume,
-// emph, say-as, voice, phoneme), for the speech timing model and the TTS. Words are counted as
-// for SpeechMarker::word_index.
+// emph, say-as, voice, phoneme; SSML in a BML description: prosody, break, emphasis, say-as,
+// phoneme), for the speech timing model and the TTS. Words are counted as for
+// SpeechMarker::word_index. A "break" covers no words (first_word == end_word): a pause of
+// `value` seconds ("0.5") before word first_word, or after the last word when that is the count.
 struct ProsodySpan {
   uint32_t first_word = 0;
   uint32_t end_word = 0;  // one past the last word
@@ -96,7 +98,7 @@ struct Behavior {
   std::vector<SpeechMarker> markers;
   std::string audio_ref;  // pre-1.0 `ref="x.wav"`
   std::string audio_path; // audio_ref resolved against the document's folder, when that file exists
-  std::vector<ProsodySpan> prosody;  // VHML SML spans over the words of `text`
+  std::vector<ProsodySpan> prosody;  // VHML SML / SSML spans over the words of `text`
 
   const Param* param(std::string_view name) const {
     for (const auto& p : params)

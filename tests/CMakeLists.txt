@@ -69,3 +69,8 @@ anima_warnings(anima-serve-load)
 add_dependencies(anima-serve-load anima)
 add_test(NAME server/load COMMAND anima-serve-load --anima $<TARGET_FILE:anima> --clients 100 --seconds 10)
 set_tests_properties(server/load PROPERTIES LABELS load TIMEOUT 60 RUN_SERIAL TRUE)
+
+# Only with -DANIMA_ESPEAK=ON (tests/espeak: the GPL backend).
+if(ANIMA_ESPEAK)
+  anima_test_suite(espeak anima_speech_espeak anima_audio)
+endif()
