@@ -11,6 +11,7 @@
 
 #include "audio/mixer.h"
 #include "audio/wav.h"
+#include "speech/flite_speech_timing.h"
 #include "speech/prerecorded_timing.h"
 #include "speech/voices.h"
 #include "tests/realizer/harness.h"
