@@ -13,9 +13,12 @@
 #include <optional>
 
 #include "speech/detail/flite.h"
+#include "speech/detail/word_prosody.h"
 
 namespace anima::speech {
 namespace {
+
+using detail::WordProsody;
 
 constexpr std::array<std::string_view, 5> kNames = {"kal16", "kal", "awb", "rms", "slt"};
 constexpr double kGainRamp_s = 0.005;
@@ -26,83 +29,6 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   for (size_t i = 0; i < a.size(); ++i)
     if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
   return true;
-}
-
-std::vector<std::string_view> splitWords(std::string_view text) {
-  std::vector<std::string_view> words;
-  size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    const size_t b = i;
-    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    if (i > b) words.push_back(text.substr(b, i - b));
-  }
-  return words;
-}
-
-// A break value in seconds: "0.5", "0.5s", "500ms" or an SSML/SML strength; nullopt otherwise.
-std::optional<double> breakSeconds(std::string_view v) {
-  if (v == "none") return 0.0;
-  if (v == "x-weak") return 0.1;
-  if (v == "weak" || v == "short" || v == "small") return 0.25;
-  if (v == "medium") return 0.5;
-  if (v == "strong" || v == "long" || v == "large") return 1.0;
-  if (v == "x-strong") return 1.5;
-  double factor = 1.0;
-  if (v.ends_with("ms")) {
-    factor = 0.001;
-    v.remove_suffix(2);
-  } else if (v.ends_with("s")) {
-    v.remove_suffix(1);
-  }
-  if (v.empty()) return std::nullopt;
-  std::string s(v);
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end) * factor;
-  if (end != s.c_str() + s.size() || !std::isfinite(x) || x < 0.0 || x > 60.0) return std::nullopt;
-  return x;
-}
-
-// What the prosody spans ask of one word.
-struct WordProsody {
-  double rate = 1.0, pitch = 1.0, gain = 1.0, stretch = 1.0;
-  double break_before_s = 0.0;
-};
-
-double validScale(double s) { return std::isfinite(s) && s > 0.0 ? s : 1.0; }
-
-std::vector<WordProsody> wordProsody(size_t words, std::span<const markup::ProsodySpan> spans) {
-  std::vector<WordProsody> out(words);
-  for (const markup::ProsodySpan& s : spans) {
-    const size_t first = std::min<size_t>(s.first_word, words), end = std::min<size_t>(s.end_word, words);
-    if (s.kind == "break") {
-      if (const std::optional<double> gap = breakSeconds(s.value); gap && first < words)
-        out[first].break_before_s += *gap;
-      continue;
-    }
-    for (size_t w = first; w < end; ++w) {
-      WordProsody& p = out[w];
-      if (s.kind == "rate") {
-        p.rate *= std::clamp(validScale(s.scale), 0.1, 10.0);
-      } else if (s.kind == "pitch") {
-        p.pitch *= std::clamp(validScale(s.scale), 0.25, 4.0);
-      } else if (s.kind == "volume") {
-        p.gain *= std::clamp(validScale(s.scale), 0.0, 4.0);
-      } else if (s.kind == "emphasis") {
-        if (s.value == "strong") {
-          p.stretch *= 1.2;
-          p.gain *= 1.4;
-        } else if (s.value == "moderate" || s.value.empty()) {
-          p.stretch *= 1.1;
-          p.gain *= 1.2;
-        } else if (s.value == "reduced") {
-          p.stretch *= 0.95;
-          p.gain *= 0.8;
-        }
-      }
-    }
-  }
-  return out;
 }
 
 // Appends one utterance's speech (between its leading and trailing pauses) to out at its end,
@@ -141,6 +67,7 @@ void appendSilence(double seconds, SpeechAudio& out) {
 // Per-word gains over the samples, each from its word's start to the next word's, with short
 // linear ramps where the gain changes.
 void applyGains(std::span<const WordProsody> prosody, SpeechAudio& out) {
+  prosody = prosody.first(out.word_starts_s.size());  // the entry after the last word has no sound
   if (std::all_of(prosody.begin(), prosody.end(), [](const WordProsody& p) { return p.gain == 1.0; })) return;
   const double rate = out.sample_rate_hz;
   const auto ramp = static_cast<double>(std::max<long long>(1, std::llround(kGainRamp_s * rate)));
@@ -201,12 +128,13 @@ void FliteVoice::render(const markup::Behavior& speech, SpeechAudio& out) const 
   out.sample_rate_hz = sampleRate();
   out.samples.clear();
   out.phones.clear();
-  const std::vector<std::string_view> words = splitWords(speech.text);
+  const std::vector<std::string_view> words = detail::splitWords(speech.text);
   out.word_starts_s.assign(words.size(), kNaN);
-  const std::vector<WordProsody> prosody = wordProsody(words.size(), speech.prosody);
+  std::vector<WordProsody> prosody;
 
   {
     std::lock_guard<std::mutex> lock(detail::fliteMutex());
+    prosody = detail::wordProsody(words.size(), speech.prosody, detail::baseF0Hz(index_));
     // Runs of words of equal pitch and no break inside: one utterance each.
     constexpr size_t kMaxTokens = 400;  // Flite's own text front end stops at 500 tokens
     std::vector<detail::FliteToken> tokens;
@@ -236,6 +164,7 @@ void FliteVoice::render(const markup::Behavior& speech, SpeechAudio& out) const 
       token_word.push_back(w);
     }
     flush();
+    if (prosody.back().break_before_s > 0.0) appendSilence(prosody.back().break_before_s, out);
   }
 
   out.duration_s = static_cast<double>(out.samples.size()) / out.sample_rate_hz;
