@@ -1,7 +1,10 @@
 // <constraint> (synchronize / before / after), <required>, and the resolution of every sync
 // reference of a block against its behaviours (bml-1.0.md §6, §7; EXPECTATIONS.md §4, §6).
-// Resolution is linear: each reference is checked once, then drops cascade along a reverse
-// dependency list (a worklist, no recursion) until nothing changes.
+// This is the one place that decides whether a reference names a behaviour of its block and a
+// sync point of it, and drops what does not: the reader has the positions and the document's
+// words for the diagnostics, and the scheduler (scheduler/detail/bindings.cpp) only looks the
+// kept references up. Resolution is linear: each reference is checked once, then drops cascade
+// along a reverse dependency list (a worklist, no recursion) until nothing changes.
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -87,10 +90,7 @@ struct Resolver {
     }
     out_target = found;
     const Behavior& target = block.behaviors[found];
-    if (ref.iteration > 0)
-      return hasDefaultSyncPoint(target.type, "stroke") && ref.iteration < target.number("repetition", 1)
-                 ? Resolution::Ok
-                 : Resolution::UnknownSync;
+    if (ref.iteration > 0) return ref.iteration < strokeCycles(target) ? Resolution::Ok : Resolution::UnknownSync;
     if (hasDefaultSyncPoint(target.type, ref.sync)) return Resolution::Ok;
     for (const SpeechMarker& m : target.markers)
       if (sameName(m.id, ref.sync)) return Resolution::Ok;

@@ -2,6 +2,7 @@
 // right: offset first, then the ':'-separated parts.
 #include "markup/sync_ref.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -227,6 +228,13 @@ std::string formatSyncRef(const SyncRef& ref) {
   if (ref.offset_s > 0) out += "+" + formatNumber(ref.offset_s);
   if (ref.offset_s < 0) out += "-" + formatNumber(-ref.offset_s);
   return out;
+}
+
+int strokeCycles(const Behavior& b) {
+  if (b.type != BehaviorType::Head) return 1;
+  const double r = b.number("repetition", 1.0);
+  if (!std::isfinite(r) || r < 1.0) return 1;
+  return static_cast<int>(std::min(std::ceil(r), static_cast<double>(kMaxStrokeCycles)));
 }
 
 }  // namespace anima::markup

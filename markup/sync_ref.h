@@ -33,4 +33,13 @@ bool sameReference(const SyncRef& a, const SyncRef& b);
 // Canonical text: "0.1" for a block offset, else "[block:]beh:sync[:n][+o|-o]".
 std::string formatSyncRef(const SyncRef& ref);
 
+// A head's plan has at most this many cycles of its stroke, whatever its repetition=.
+inline constexpr int kMaxStrokeCycles = 1000;
+
+// Cycles of b's stroke in its plan: a head's repetition rounded up (a fraction plans the cycle it
+// ends in), from 1 to kMaxStrokeCycles; 1 for every other behaviour. Each cycle past the first
+// is a sync point a reference can name, stroke:1 to stroke:n-1. The reader resolves references
+// by it and the scheduler lays out its keys by it, so that the two agree.
+int strokeCycles(const Behavior& b);
+
 }  // namespace anima::markup

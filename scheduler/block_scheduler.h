@@ -33,6 +33,10 @@ struct BlockContext {
 
 // Fills out (behaviours, syncs, and planned_end_s, relative to the block start).
 // Returns false when the block as a whole cannot be scheduled (a required constraint fails).
+// The block is as a markup reader leaves it: every timing attribute is one of its behaviour's
+// sync points, and every reference within the block names a behaviour of it and a sync point
+// of that behaviour (markup::strokeCycles for head iterations). Readers diagnose and drop what
+// does not, once; here a point the block does not have counts as one of a dropped behaviour.
 bool scheduleBlock(std::shared_ptr<const markup::Block> block, const BlockContext& context,
                    BlockPlan& out, markup::Diagnostics& diagnostics);
 

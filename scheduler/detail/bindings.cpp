@@ -1,12 +1,17 @@
-// Timing attributes resolved to sync keys (BML 1.0 §6); what cannot resolve is dropped.
+// Timing attributes resolved to sync keys (BML 1.0 §6). Whether a reference names a behaviour
+// of its block and a sync point of it is the reader's to decide (markup/bml_constraints.cpp
+// diagnoses and drops what does not), so here the references are only looked up; what is
+// dropped here is what only the run can tell (other blocks' points, behaviours the scheduler
+// dropped itself).
 #include "scheduler/detail/solver_state.h"
 
 #include <optional>
 
 namespace anima::scheduler::detail {
 
-// Drops behaviours whose timing refers to something that does not exist or was dropped, to a
-// fixed point. Returns true when anything changed.
+// Drops behaviours whose timing refers to a point of another block that is not planned or lies
+// before this block's start, or to a behaviour dropped here (by the lexicon, the scene or a
+// conflict), to a fixed point. Returns true when anything changed.
 bool resolveBindings(SolverState& s) {
   bool any = false;
   for (bool changed = true; changed;) {
@@ -17,23 +22,12 @@ bool resolveBindings(SolverState& s) {
       ResolvedBinding* resolved = s.scratch.bindings.data() + s.states[i].first_binding;
       for (const auto& bind : beh.syncs) {
         ResolvedBinding& r = *resolved++;
-        r.own_key = s.keyIndex(static_cast<int>(i), bind.sync);
-        if (r.own_key < 0) {
-          s.drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, bind.pos,
-                 beh.id + " has no sync point '" + bind.sync + "'; behaviour dropped");
-          break;
-        }
         const auto& ref = bind.ref;
+        r.own_key = s.keyIndex(static_cast<int>(i), bind.sync);
+        bool found = r.own_key >= 0;
         if (ref.isBlockStart()) {
-          if (ref.offset_s < 0 && !s.shiftsToOrigin()) {
-            s.drop(static_cast<int>(i), BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, bind.pos,
-                   beh.id + ":" + bind.sync + " lies before the block start; behaviour dropped");
-            break;
-          }
           r.target = ResolvedBinding::kAtStart;
-          continue;
-        }
-        if (!ref.block.empty() && ref.block != s.block.id) {
+        } else if (!ref.block.empty() && ref.block != s.block.id) {
           std::optional<double> t = s.ctx.external ? s.ctx.external(ref) : std::nullopt;
           if (!t) {
             s.drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, ref.pos,
@@ -48,27 +42,17 @@ bool resolveBindings(SolverState& s) {
           }
           r.target = ResolvedBinding::kExternal;
           r.absolute = *t - s.ctx.block_start_s;
-          continue;
+        } else {
+          r.target = s.findBehavior(ref.behavior);
+          r.target_key = r.target < 0 ? -1 : s.keyIndex(r.target, ref);
+          found = found && r.target_key >= 0 && !s.states[r.target].dropped;
         }
-        int target = s.findBehavior(ref.behavior);
-        if (target < 0) {
-          s.drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, ref.pos,
-                 beh.id + " refers to unknown behaviour '" + ref.behavior + "'; behaviour dropped");
-          break;
-        }
-        if (s.states[target].dropped) {
-          s.drop(static_cast<int>(i), BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, ref.pos,
-                 beh.id + " refers to " + ref.behavior + ", which was dropped; behaviour dropped");
-          break;
-        }
-        r.target = target;
-        r.target_key = s.keyIndex(target, ref);
-        if (r.target_key < 0) {
-          s.drop(static_cast<int>(i), BmlWarning::PARSING_FAILURE, markup::Severity::Error, ref.pos,
-                 beh.id + " refers to " + ref.behavior + ":" + ref.syncKey() + ", which is not a sync point of " +
-                     ref.behavior + "; behaviour dropped");
-          break;
-        }
+        if (found) continue;
+        // A target dropped here; or, in a block that breaks scheduleBlock's precondition (no
+        // reader made it), a point that is not in the block, taken for a dropped one.
+        s.drop(static_cast<int>(i), BmlWarning::IMPOSSIBLE_TO_SCHEDULE, markup::Severity::Warning, ref.pos,
+               beh.id + " refers to " + ref.behavior + ", which was dropped; behaviour dropped");
+        break;
       }
       if (s.states[i].dropped) changed = any = true;
     }
@@ -78,7 +62,7 @@ bool resolveBindings(SolverState& s) {
 
 // Where a reference points: a behaviour and key index, or (behavior kAtStart) the block
 // start, or (kExternal) another block's point, absolute_s after this block's start. False
-// when it cannot be resolved (unknown, or dropped).
+// for another block's point that is not planned and for a behaviour dropped here.
 bool locate(const SolverState& s, const markup::SyncRef& ref, Located& out) {
   out = {ResolvedBinding::kAtStart, 0, 0.0};
   if (ref.isBlockStart()) return true;

@@ -3,29 +3,23 @@
 #include "scheduler/detail/solver_state.h"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
+
+#include "markup/sync_ref.h"
 #include "scheduler/lexicon.h"
 
 namespace anima::scheduler::detail {
 namespace {
 
-// "stroke:1" ... "stroke:999": head iterations (repetition is capped at 1000), built once so
-// that keys are views and no block allocates them.
+// "stroke:1" ... "stroke:999": head iterations (markup::strokeCycles), built once so that keys
+// are views and no block allocates them.
 std::string_view iterationKey(int r) {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k(1000);
-    for (int i = 1; i < 1000; ++i) k[static_cast<size_t>(i)] = "stroke:" + std::to_string(i);
+    std::vector<std::string> k(markup::kMaxStrokeCycles);
+    for (int i = 1; i < markup::kMaxStrokeCycles; ++i) k[static_cast<size_t>(i)] = "stroke:" + std::to_string(i);
     return k;
   }();
   return keys[static_cast<size_t>(r)];
-}
-
-int headRepetition(const markup::Behavior& b) {
-  double r = b.number("repetition", 1.0);
-  if (!std::isfinite(r) || r < 1.0) return 1;
-  // A fraction (SmartBody's repeats="2.5") plans the cycle it ends in.
-  return static_cast<int>(std::min(std::ceil(r), 1000.0));
 }
 
 // Where "stroke" is among a head's default points (only a head has iterations): found once.
@@ -150,7 +144,7 @@ void layOutSegments(SolverState& s) {
       continue;
     }
     auto points = markup::defaultSyncPoints(beh.type);
-    const int reps = beh.type == BehaviorType::Head ? headRepetition(beh) : 1;
+    const int reps = markup::strokeCycles(beh);
     // Head iterations follow the stroke, among the keys and among the segments.
     const size_t stroke = reps > 1 ? headStroke() : points.size();
     s.scratch.keys.insert(s.scratch.keys.end(), points.begin(), points.begin() + std::min(stroke + 1, points.size()));

@@ -3,7 +3,7 @@
 // says what the solve does). block_scheduler.cpp drives the stages; each is a function over one
 // SolverState, in its own file of scheduler/detail/:
 //   layout.cpp          every kept behaviour's sync keys and the segments between them
-//   bindings.cpp        timing attributes resolved to keys; what cannot resolve is dropped
+//   bindings.cpp        timing attributes looked up as keys (the reader resolved them)
 //   hard_graph.cpp      the graph of hard constraints, built and solved
 //   soft_defaults.cpp   phase defaults kept where they fit, tier by tier
 //   conflicts.cpp       positive cycles and channel overlaps broken by dropping the cheapest part
@@ -207,11 +207,11 @@ struct SolverState {
 // layout.cpp: states, keys and segments of every behaviour; drops what the lexicon or the
 // scene cannot realize.
 void layOutSegments(SolverState& s);
-// bindings.cpp: resolves every timing attribute (scratch.bindings), dropping behaviours whose
-// timing refers to something that does not exist or was dropped, to a fixed point. True when
-// anything was dropped.
+// bindings.cpp: looks every timing attribute up (scratch.bindings), dropping behaviours whose
+// timing refers to another block's point that is not planned or to a behaviour dropped here, to
+// a fixed point. True when anything was dropped.
 bool resolveBindings(SolverState& s);
-// False when ref cannot be resolved (unknown, or dropped).
+// False when ref names another block's point that is not planned, or a behaviour dropped here.
 bool locate(const SolverState& s, const markup::SyncRef& ref, Located& out);
 // Node of a reference in the block's graph, adding to offset the other block's time for a
 // cross-block one; -1 when it cannot be resolved.

@@ -13,54 +13,11 @@
 #include "scheduler/constraint_graph.h"
 #include "scheduler/lexicon.h"
 #include "scheduler/speech_timing.h"
+#include "test_util.h"
 
 using namespace anima;
+using namespace anima::scheduler::test;
 using scheduler::ConstraintGraph;
-
-namespace {
-
-markup::SyncRef blockAt(double t) {
-  markup::SyncRef r;
-  r.offset_s = t;
-  return r;
-}
-markup::SyncRef ref(const std::string& beh, const std::string& sync, double offset = 0) {
-  markup::SyncRef r;
-  r.behavior = beh;
-  r.sync = sync;
-  r.offset_s = offset;
-  return r;
-}
-markup::Behavior behavior(const std::string& id, markup::BehaviorType type, const std::string& lexeme = "") {
-  markup::Behavior b;
-  b.id = id;
-  b.type = type;
-  b.lexeme = lexeme;
-  return b;
-}
-void bind(markup::Behavior& b, const std::string& sync, markup::SyncRef r) { b.syncs.push_back({sync, r, {}}); }
-
-struct Solved {
-  bool ok = false;
-  scheduler::BlockPlan plan;
-  markup::Diagnostics diags;
-  double at(const std::string& beh, const std::string& key) const { return plan.timeOf(beh, key); }
-};
-
-Solved solve(markup::Block block) {
-  static scheduler::TextSpeechModel speech;
-  static scheduler::Scene scene = scheduler::defaultScene();
-  block.id = "bml1";
-  Solved s;
-  scheduler::BlockContext ctx;
-  ctx.speech = &speech;
-  ctx.scene = &scene;
-  ctx.file = "t.bml";
-  s.ok = scheduler::scheduleBlock(std::make_shared<const markup::Block>(std::move(block)), ctx, s.plan, s.diags);
-  return s;
-}
-
-}  // namespace
 
 TEST_SUITE("scheduler") {
 
@@ -613,6 +570,8 @@ TEST_CASE("gretaNegativeStartShiftsTheBlockInsteadOfDropping") {
 }
 
 TEST_CASE("bml10NegativeStartIsDropped") {
+  // The reader reports such a time and drops the behaviour; a block made by hand that has one is
+  // still not planned: no point lies before the block start.
   markup::Block b;
   auto g = behavior("g1", markup::BehaviorType::Gesture, "BEAT");
   bind(g, "start", blockAt(-1.0));
