@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "body/detail/simd.h"
+#include "body/detail/testing.h"
 
 namespace anima::body {
 
@@ -86,7 +87,7 @@ std::span<const SimdLevel> availableSimdLevels() {
   return {s.levels, s.count};
 }
 
-bool setSimdLevel(SimdLevel level) {
+bool detail::setSimdLevel(SimdLevel level) {
   for (SimdLevel l : availableSimdLevels()) {
     if (l == level) {
       simdState().active.store(level, std::memory_order_relaxed);

@@ -30,10 +30,8 @@ enum class SimdLevel : std::uint8_t { kScalar, kSse2, kAvx2 };
 SimdLevel simdLevel();                  // the level the jobs use now
 const char* simdLevelName(SimdLevel);   // "scalar", "sse2", "avx2"
 // Levels this build and this CPU can run, slowest first (the last is the detected default).
+// Tests switch between them with detail::setSimdLevel (body/detail/testing.h).
 std::span<const SimdLevel> availableSimdLevels();
-// Test and benchmark hook: makes later job runs use `level`. False (nothing changes) if it is not
-// in availableSimdLevels(). Not synchronised with jobs running on other threads.
-bool setSimdLevel(SimdLevel level);
 
 // True when every joint index is below joint_count and there are influences * vertex_count of
 // them. The skinning jobs do not check indices per vertex (hot path): check once at load.

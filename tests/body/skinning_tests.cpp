@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "body/detail/testing.h"
 #include "body/dual_quat.h"
 #include "body/morph.h"
 #include "body/skinning.h"
@@ -82,11 +83,11 @@ template <class F>
 void forEachSimdLevel(F&& body) {
   const SimdLevel saved = simdLevel();
   for (SimdLevel level : availableSimdLevels()) {
-    REQUIRE(setSimdLevel(level));
+    REQUIRE(detail::setSimdLevel(level));
     CAPTURE(simdLevelName(level));
     body(level);
   }
-  REQUIRE(setSimdLevel(saved));
+  REQUIRE(detail::setSimdLevel(saved));
 }
 
 TEST_CASE("simdLevelsAreListedAndOnlyListedLevelsCanBeForced") {
@@ -98,7 +99,7 @@ TEST_CASE("simdLevelsAreListedAndOnlyListedLevelsCanBeForced") {
   CHECK(active_listed);
 #if defined(__SSE2__)
   CHECK(levels.front() == SimdLevel::kSse2);
-  CHECK_FALSE(setSimdLevel(SimdLevel::kScalar));  // not a kernel of SSE2 builds
+  CHECK_FALSE(detail::setSimdLevel(SimdLevel::kScalar));  // not a kernel of SSE2 builds
 #endif
 }
 
