@@ -57,6 +57,9 @@ endif()
 anima_test_suite(server anima_server Boost::headers Threads::Threads)
 if(TARGET anima_tests_server)
   target_compile_definitions(anima_tests_server PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+  if(ANIMA_SANITIZE)
+    target_compile_definitions(anima_tests_server PRIVATE ANIMA_SANITIZED)
+  endif()
 endif()
 
 # The load measurement of issue 13 (and the benchmark client of docs/BENCHMARKS.md): 100 clients
@@ -67,7 +70,12 @@ target_link_libraries(anima-serve-load PRIVATE Boost::headers Threads::Threads n
 target_compile_definitions(anima-serve-load PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
 anima_warnings(anima-serve-load)
 add_dependencies(anima-serve-load anima)
-add_test(NAME server/load COMMAND anima-serve-load --anima $<TARGET_FILE:anima> --clients 100 --seconds 10)
+# Under the sanitizers it is a crash test only: their allocator does not give memory back.
+set(anima_load_args --clients 100 --seconds 10)
+if(ANIMA_SANITIZE)
+  list(APPEND anima_load_args --no-memory-check)
+endif()
+add_test(NAME server/load COMMAND anima-serve-load --anima $<TARGET_FILE:anima> ${anima_load_args})
 set_tests_properties(server/load PROPERTIES LABELS load TIMEOUT 60 RUN_SERIAL TRUE)
 
 # Only with -DANIMA_ESPEAK=ON (tests/espeak: the GPL backend).

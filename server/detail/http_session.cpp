@@ -24,10 +24,12 @@ using tcp = boost::asio::ip::tcp;
 
 constexpr auto kRequestTimeout = std::chrono::seconds(30);
 
+#ifndef ANIMA_HAVE_VIEWER
 constexpr std::string_view kPlaceholderPage =
     "<!doctype html><html><head><meta charset=\"utf-8\"><title>Anima</title></head><body>"
     "<h1>anima serve</h1><p>This build has no viewer page. The protocol (docs/SERVER.md) is on this "
     "port: open a WebSocket to <code>/</code>.</p></body></html>\n";
+#endif
 
 struct Reply {
   http::status status = http::status::ok;

@@ -64,7 +64,9 @@ TEST_CASE("framesThatAreNoCommandGetAnErrorMessageAndTheConnectionStays") {
       {"{\"submit\": 5}", "UNKNOWN_COMMAND"},
       {"{\"submit\": \"<bml/>\", \"name\": 3}", "UNKNOWN_COMMAND"},
   };
-  for (const auto& [text, code] : cases) {
+  for (const auto& item : cases) {
+    const auto& text = item.first;  // not a structured binding: CAPTURE captures it (clang 14)
+    const auto& code = item.second;
     CAPTURE(text);
     REQUIRE(c.sendText(text));
     CHECK(errorCode(c) == code);
@@ -243,7 +245,9 @@ TEST_CASE("aClientThatNeverReadsHasPoseFramesDroppedAndIsCutOffPast64MiB") {
   const size_t rss_after = residentBytes(server.pid());
   CAPTURE(rss_before);
   CAPTURE(rss_after);
+#ifndef ANIMA_SANITIZED  // AddressSanitizer keeps freed memory in quarantine
   CHECK(rss_after < rss_before + (48u << 20));
+#endif
 }
 
 }  // TEST_SUITE

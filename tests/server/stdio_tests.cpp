@@ -102,7 +102,9 @@ TEST_CASE("stdioAnswersBadLinesWithErrorsAndEndsOnceTheInputAndEveryBlockHaveEnd
       {"{\"dance\":true}", "UNKNOWN_COMMAND"},
       {"\"\xff\xfe\"", "BAD_UTF8"},
   };
-  for (const auto& [line, code] : cases) {
+  for (const auto& item : cases) {
+    const auto& line = item.first;  // not a structured binding: CAPTURE captures it (clang 14)
+    const auto& code = item.second;
     CAPTURE(line);
     p.writeLine(line);
     auto e = untilType(p, "error");

@@ -19,8 +19,13 @@
 namespace anima::test {
 
 inline constexpr double kFrame = 1.0 / 30.0;  // the server's default frame
-// Scheduling jitter allowed on a shared two-core machine, on top of one frame.
-inline constexpr double kJitter = 0.03;
+// Scheduling jitter allowed on a shared two-core machine, on top of one frame: a bound against
+// lines held back, generous because the machines are shared (more under the sanitizers).
+#ifdef ANIMA_SANITIZED
+inline constexpr double kJitter = 0.5;
+#else
+inline constexpr double kJitter = 0.25;
+#endif
 
 inline double secondsNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

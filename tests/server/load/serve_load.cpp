@@ -41,6 +41,7 @@ struct Args {
   int characters = 1;
   double fps = 30;
   double p99_ms = 0.0;  // > 0: fail when p99 submit-to-start is not under it
+  bool memory_check = true;
 };
 
 struct Stats {
@@ -51,8 +52,7 @@ struct Stats {
 const char* kBlocks[] = {
     R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><gesture id="g1" lexeme="BEAT"/></bml>)",
     R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><head id="h1" lexeme="NOD"/></bml>)",
-    R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><gesture id="g1" lexeme="BEAT" mode="LEFT_HAND"/>)"
-    R"(<head id="h1" lexeme="SHAKE" start="g1:stroke"/></bml>)",
+    R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="ID"><gesture id="g1" lexeme="BEAT" mode="LEFT_HAND"/><head id="h1" lexeme="SHAKE" start="g1:stroke"/></bml>)",
 };
 
 // One client: submit, wait for the start (timed) and the end, pause, again.
@@ -224,7 +224,7 @@ int runLoad(const Args& a, int port, pid_t pid) {
     std::printf("\n");
     const size_t third = rss[std::min(rss.size() - 1, rss.size() / 3)].second, last = rss.back().second;
     if (last == 0) fail("the server died");
-    if (last > third + (16u << 20)) fail("memory grew more than 16 MiB after the first third");
+    if (a.memory_check && last > third + (16u << 20)) fail("memory grew more than 16 MiB after the first third");
   }
   if (stats.disconnected > 0) fail("clients were disconnected");
   if (stats.accepted == 0) fail("no block accepted");
@@ -299,10 +299,12 @@ int main(int argc, char** argv) {
       a.fps = std::stod(value());
     else if (k == "--p99-ms")
       a.p99_ms = std::stod(value());
+    else if (k == "--no-memory-check")
+      a.memory_check = false;
     else {
       std::fprintf(stderr,
                    "usage: anima-serve-load --anima ANIMA [--clients N] [--seconds S] [--poses --characters K --fps F] "
-                   "[--port P] [--p99-ms BOUND]\n");
+                   "[--port P] [--p99-ms BOUND] [--no-memory-check]\n");
       return 2;
     }
   }
