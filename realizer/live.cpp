@@ -223,7 +223,6 @@ LiveRealizer::Submitted LiveRealizer::submit(std::string_view bytes, const std::
     out.diagnostics.push_back(issue->diagnostic);
     if (issue->diagnostic.severity == markup::Severity::Error) out.ok = false;
   }
-  for (const auto& d : compile_issues_) out.diagnostics.push_back(d);
   // What is due by the submission is said now (its start, when it starts at once); the frames
   // catch up at the next advanceTo.
   deliver(out.time_s);
